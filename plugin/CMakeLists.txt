@@ -1,0 +1,24 @@
+# jawsim::plugin and the `jawsim` executable.
+find_package(tinyxml2 REQUIRED)
+# Simbody and urdfdom are needed by the musculoskeletal layers; found here so the build is ready.
+find_package(Simbody 3.7 QUIET)
+find_package(urdfdom QUIET)
+
+file(GLOB_RECURSE JAWSIM_PLUGIN_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
+add_library(plugin ${JAWSIM_PLUGIN_SOURCES})
+add_library(jawsim::plugin ALIAS plugin)
+set_target_properties(plugin PROPERTIES OUTPUT_NAME jawsim_plugin EXPORT_NAME plugin)
+target_include_directories(plugin PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(plugin PUBLIC jawsim::fem_disk tinyxml2::tinyxml2
+                             PRIVATE $<BUILD_INTERFACE:jawsim_warnings>)
+
+file(GLOB JAWSIM_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
+add_executable(jawsim ${JAWSIM_CLI_SOURCES})
+target_link_libraries(jawsim PRIVATE jawsim::plugin jawsim_warnings)
+
+install(TARGETS plugin jawsim EXPORT jawsim-targets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

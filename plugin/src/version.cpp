@@ -1,0 +1,1 @@
+namespace jawsim { const char* version() { return "0.1.0"; } }
