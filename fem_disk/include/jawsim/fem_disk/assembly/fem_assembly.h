@@ -1,0 +1,38 @@
+#pragma once
+/// @file
+/// Staged evaluation of an FemModel at node positions x: strain energy, internal force and
+/// tangent stiffness, with per-element diagnostics (FEBio-style). Pure functions of
+/// (model, x) writing into caller-owned FemData.
+
+#include <Eigen/Core>
+
+#include "jawsim/fem_disk/assembly/fem_model.h"
+
+namespace jawsim::fem {
+
+/// Results and scratch of an evaluation, sized for one model by `FemData(model)`.
+struct FemData {
+  explicit FemData(const FemModel& model);
+
+  Eigen::VectorXd internal_force;    ///< [3N] f = −∂W/∂x [N]
+  SparseMatrix stiffness;            ///< K = ∂²W/∂x² [N/m], upper triangle on the model pattern
+  Eigen::VectorXd element_energy;    ///< [E] V·W̄ (+ V·U for kElement) [J]
+  Eigen::VectorXd element_J;         ///< [E] volume ratio J = det F
+  double strain_energy = 0;          ///< W [J], summed in a fixed order
+  /// The first element with J ≤ 0 (or a non-finite stress), −1 if none: results are then
+  /// not usable and the caller must cut its step or report the element.
+  int first_invalid_element = -1;
+};
+
+enum class AssemblyOutput { kEnergy, kEnergyAndForce, kEnergyForceAndStiffness };
+
+/// Evaluates the model at positions x [3N, m] into `data`. Energy is always computed.
+void calcFemState(const FemModel& model, const Eigen::VectorXd& x, AssemblyOutput what,
+                  FemData* data);
+
+/// Cauchy stress per element at positions x, for post-processing [Pa]. For kNodal the
+/// volumetric part uses the element's averaged nodal pressure.
+std::vector<Eigen::Matrix3d> calcElementCauchyStress(const FemModel& model,
+                                                     const Eigen::VectorXd& x);
+
+}  // namespace jawsim::fem

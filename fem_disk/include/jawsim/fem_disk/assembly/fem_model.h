@@ -1,0 +1,107 @@
+#pragma once
+/// @file
+/// FemModel: the immutable description of one FEM body (rest mesh, material, density, rest
+/// shape data, stiffness sparsity pattern, element colouring). Everything that changes in time
+/// (node positions and velocities) lives outside, in the caller's state; scratch and results
+/// of a computation live in `FemData` (MuJoCo's mjModel / mjData split).
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "jawsim/fem_disk/element/linear_tet.h"
+#include "jawsim/fem_disk/material/material.h"
+#include "jawsim/fem_disk/mesh/tet_mesh.h"
+
+namespace jawsim::fem {
+
+/// Upper-triangular compressed-column matrix, the storage of every symmetric FEM matrix.
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+/// How the volumetric energy U(J) of an uncoupled material is evaluated on linear tets.
+///  - kElement: per element with the element's J. Locks for nearly incompressible materials.
+///  - kNodal:   per node with the nodal-averaged volume ratio Ĵ_n = Σ v_e/4 / Σ V_e/4
+///    (average nodal pressure, Bonet & Burton 1998; ArtiSynth's NODAL soft incompressibility).
+///    Removes volumetric locking; the tangent then couples each node's 2-ring, so the matrix
+///    has more non-zeros.
+enum class VolumetricFormulation { kElement, kNodal };
+
+struct FemModelOptions {
+  double density_kg_per_m3 = 1000;
+  VolumetricFormulation volumetric = VolumetricFormulation::kElement;
+  /// Rayleigh damping D = α M + β K: α [1/s], β [s].
+  double rayleigh_mass_per_s = 0;
+  double rayleigh_stiffness_s = 0;
+  /// Threads for assembly (0: the OpenMP default). Results are bitwise identical for any value.
+  int num_threads = 0;
+};
+
+class FemModel {
+ public:
+  /// Builds the model. `rest_mesh` is in m. Throws InputError naming `where` and the element
+  /// for an inverted or degenerate tet, a non-finite node, a density ≤ 0, or kNodal with a
+  /// material that is not an UncoupledMaterial.
+  FemModel(TetMesh rest_mesh, std::shared_ptr<const Material> material, FemModelOptions options,
+           const std::string& where);
+
+  const TetMesh& getRestMesh() const { return mesh_; }
+  const Material& getMaterial() const { return *material_; }
+  const FemModelOptions& getOptions() const { return options_; }
+  int numNodes() const { return mesh_.numNodes(); }
+  int numElements() const { return mesh_.numTets(); }
+  int numDofs() const { return 3 * mesh_.numNodes(); }
+
+  /// Rest node positions as one 3N vector (node-major: 3n + i) [m].
+  Eigen::VectorXd getRestPositions() const;
+  /// Rest shape gradients, 4×3 per element [1/m], and rest volumes [m³].
+  const std::vector<Matrix43d>& getShapeGradients() const { return grad_N_; }
+  const Eigen::VectorXd& getRestVolumes() const { return rest_volume_; }
+  /// Lumped nodal masses ρ Σ V_e/4 [kg], one per node.
+  const Eigen::VectorXd& getLumpedMass() const { return lumped_mass_; }
+  double getTotalMass() const { return lumped_mass_.sum(); }
+
+  /// The stiffness matrix with its fixed sparsity pattern (values zero): upper triangle, 3N×3N.
+  const SparseMatrix& getStiffnessPattern() const { return pattern_; }
+  /// The consistent mass matrix ρ V/20 (1 + δ_ab) I₃ on the stiffness pattern [kg].
+  const SparseMatrix& getConsistentMass() const { return consistent_mass_; }
+
+  // Assembly tables (used by fem_disk's assembly; flat, per element / per colour).
+  struct ElementScatter {
+    std::vector<int> local;  ///< [78·E] index r·12 + c of the element-matrix entry.
+    std::vector<int> dest;   ///< [78·E] position in the value array of the global matrix.
+  };
+  const ElementScatter& getElementScatter() const { return scatter_; }
+  /// Element colours: no two elements of one colour share a node, so a colour can be
+  /// scattered in parallel without races and in a fixed order (deterministic sums).
+  const std::vector<std::vector<int>>& getColors() const { return colors_; }
+  /// Nodal formulation tables: for node n, its patch nodes and the value positions of the
+  /// upper triangle of the patch's (3P)² outer-product block.
+  struct NodalPatches {
+    std::vector<int> patch_start;      ///< [N+1] into patch_nodes
+    std::vector<int> patch_nodes;      ///< sorted node indices of the patch of each node
+    std::vector<int> dest_start;       ///< [N+1] into dest
+    std::vector<int> dest;             ///< value positions, row-major over (r ≤ c) of the patch
+    std::vector<int> element_start;    ///< [N+1] into elements
+    std::vector<int> elements;         ///< elements incident to each node
+    Eigen::VectorXd rest_nodal_volume; ///< [N] V̂_n = Σ V_e/4 [m³]
+  };
+  const NodalPatches& getNodalPatches() const { return nodal_; }
+
+ private:
+  TetMesh mesh_;
+  std::shared_ptr<const Material> material_;
+  FemModelOptions options_;
+  std::vector<Matrix43d> grad_N_;
+  Eigen::VectorXd rest_volume_;
+  Eigen::VectorXd lumped_mass_;
+  SparseMatrix pattern_;
+  SparseMatrix consistent_mass_;
+  ElementScatter scatter_;
+  std::vector<std::vector<int>> colors_;
+  NodalPatches nodal_;
+};
+
+}  // namespace jawsim::fem

@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// Implicit (backward) Euler for M v̇ + D v + f_int(x) = f_ext, ẋ = v, on one FemModel:
+///   M (v⁺ − v) = h [f_ext − f_int(x + h v⁺) − D v⁺],   x⁺ = x + h v⁺.
+/// "Linearised" takes one Newton step from v⁺ = v (ArtiSynth's ConstrainedBackwardEuler); "full"
+/// iterates to convergence. The matrix is M + h D + h² K.
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "jawsim/fem_disk/assembly/fem_model.h"
+
+namespace jawsim::fem {
+
+enum class MassMatrixType { kLumped, kConsistent };
+enum class BackwardEulerMode { kLinearized, kFullNewton };
+
+struct BackwardEulerOptions {
+  MassMatrixType mass = MassMatrixType::kLumped;
+  BackwardEulerMode mode = BackwardEulerMode::kLinearized;
+  int max_newton_iterations = 20;
+  double velocity_tolerance = 1e-10;  ///< relative ‖Δv‖/max(‖v⁺‖, h·g-scale) for full Newton
+};
+
+/// State of one FEM body: positions and velocities, node-major (3n + i) [m, m/s].
+struct FemBodyState {
+  Eigen::VectorXd x;
+  Eigen::VectorXd v;
+};
+
+struct StepReport {
+  bool ok = true;
+  int newton_iterations = 0;
+  int first_invalid_element = -1;  ///< an element inverted at the end of the step (ok = false)
+  std::string failure;
+};
+
+/// Steps an FEM body by h [s]. `fixed_dofs` have prescribed velocities `fixed_velocities`
+/// over the step [m/s]. `external_force` [3N, N] may be empty. Keeps its matrices and
+/// factorisation between steps.
+class BackwardEulerIntegrator {
+ public:
+  BackwardEulerIntegrator(const FemModel& model, BackwardEulerOptions options);
+  ~BackwardEulerIntegrator();
+
+  StepReport step(double h, const std::vector<int>& fixed_dofs,
+                  const std::vector<double>& fixed_velocities,
+                  const Eigen::VectorXd& external_force, FemBodyState* state);
+
+  /// Kinetic energy ½ vᵀ M v [J] with this integrator's mass matrix.
+  double calcKineticEnergy(const Eigen::VectorXd& v) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace jawsim::fem

@@ -1,0 +1,42 @@
+#pragma once
+/// @file
+/// CHOLMOD sparse Cholesky for symmetric positive definite FEM systems: the symbolic analysis
+/// (fill-reducing ordering, supernodal structure) is done once per sparsity pattern and the
+/// numeric factorisation is redone in place as values change.
+
+#include <memory>
+
+#include <Eigen/Core>
+
+#include "jawsim/fem_disk/assembly/fem_model.h"
+
+namespace jawsim::fem {
+
+class CholmodSolver {
+ public:
+  CholmodSolver();
+  ~CholmodSolver();
+  CholmodSolver(const CholmodSolver&) = delete;
+  CholmodSolver& operator=(const CholmodSolver&) = delete;
+
+  /// Symbolic analysis of an upper-triangular pattern. Must precede `factorize`; call again
+  /// only if the pattern changes.
+  void analyzePattern(const SparseMatrix& upper);
+  /// Numeric factorisation A = L Lᵀ with the analysed pattern. Returns false if A is not
+  /// positive definite (then `getFailedColumn()` names the column where it broke down).
+  bool factorize(const SparseMatrix& upper);
+  /// x = A⁻¹ b with the last successful factorisation.
+  void solve(const Eigen::VectorXd& b, Eigen::VectorXd* x);
+
+  bool isAnalyzed() const;
+  int getFailedColumn() const;
+  /// Non-zeros of L (fill-in indicator) and whether CHOLMOD chose the supernodal method.
+  long getFactorNonZeros() const;
+  bool isSupernodal() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace jawsim::fem

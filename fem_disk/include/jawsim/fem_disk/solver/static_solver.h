@@ -1,0 +1,49 @@
+#pragma once
+/// @file
+/// Quasi-static equilibrium of an FemModel: find x with f_int(x) + f_ext = 0 under Dirichlet
+/// constraints, by Newton's method with a backtracking line search on the total potential
+/// Π(x) = W(x) − f_extᵀ(x − X) (hyperelastic, dead loads), in load steps.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "jawsim/fem_disk/assembly/fem_model.h"
+
+namespace jawsim::fem {
+
+/// Boundary conditions at one instant: prescribed DOFs (position values [m]) and nodal forces.
+struct StaticLoad {
+  std::vector<int> fixed_dofs;           ///< DOF indices 3n + i
+  std::vector<double> fixed_positions_m; ///< target position of each fixed DOF [m]
+  Eigen::VectorXd external_force_n;      ///< [3N] dead nodal forces [N] (empty: none)
+};
+
+struct NewtonOptions {
+  int max_iterations = 30;
+  /// Converged when ‖r_free‖ ≤ force_tolerance·max(‖f_ext‖, ‖f_int(x₀ restricted)‖, 1e-12·scale)
+  /// and ‖Δx‖ ≤ displacement_tolerance·(model size) — both relative, FEBio's rtol / dtol.
+  double force_tolerance = 1e-8;
+  double displacement_tolerance = 1e-10;
+  bool line_search = true;
+  int max_line_search_halvings = 12;
+};
+
+struct NewtonReport {
+  bool converged = false;
+  int iterations = 0;
+  double residual_norm_n = 0;    ///< final ‖r_free‖ [N]
+  double step_norm_m = 0;        ///< last ‖Δx‖ [m]
+  int line_search_cuts = 0;
+  int indefinite_fallbacks = 0;  ///< solves that used LU because K was not positive definite
+  std::string failure;           ///< why it did not converge (empty when converged)
+};
+
+/// Newton solve from the initial guess in `x` (3N, m); prescribed DOFs are first set to their
+/// targets. `x` holds the result. Never throws for non-convergence: see the report.
+NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& load,
+                                    const NewtonOptions& options, Eigen::VectorXd* x);
+
+}  // namespace jawsim::fem
