@@ -24,9 +24,11 @@ struct FemData {
   int first_invalid_element = -1;
 };
 
-enum class AssemblyOutput { kEnergy, kEnergyAndForce, kEnergyForceAndStiffness };
+/// What `calcFemState` computes. Each stage includes the ones before it: the energy is always
+/// computed (line searches and energy checks need it), then the force, then the stiffness.
+enum class AssemblyOutput { kEnergy, kForce, kForceAndStiffness };
 
-/// Evaluates the model at positions x [3N, m] into `data`. Energy is always computed.
+/// Evaluates the model at positions x [3N, m] into `data`.
 void calcFemState(const FemModel& model, const Eigen::VectorXd& x, AssemblyOutput what,
                   FemData* data);
 

@@ -5,6 +5,7 @@
 /// "Linearised" takes one Newton step from v⁺ = v (ArtiSynth's ConstrainedBackwardEuler); "full"
 /// iterates to convergence. The matrix is M + h D + h² K.
 
+#include <memory>
 #include <string>
 #include <vector>
 

@@ -1,0 +1,265 @@
+#include "jawsim/fem_disk/assembly/fem_assembly.h"
+
+#include <cmath>
+
+#include <Eigen/LU>
+
+#include "jawsim/fem_disk/core/error.h"
+#include "jawsim/fem_disk/material/uncoupled_material.h"
+
+#ifdef JAWSIM_HAVE_OPENMP
+#include <omp.h>
+#endif
+
+namespace jawsim::fem {
+namespace {
+
+using Matrix34d = Eigen::Matrix<double, 3, 4>;
+
+Matrix34d gatherNodes(const TetMesh& mesh, const Eigen::VectorXd& x, int e) {
+  Matrix34d xe;
+  for (int a = 0; a < 4; ++a) xe.col(a) = x.segment<3>(3 * mesh.tets(a, e));
+  return xe;
+}
+
+int threadCount(const FemModel& model) {
+#ifdef JAWSIM_HAVE_OPENMP
+  return model.getOptions().num_threads > 0 ? model.getOptions().num_threads : omp_get_max_threads();
+#else
+  (void)model;
+  return 1;
+#endif
+}
+
+// The element stage of the volumetric formulation: everything but the nodal 2-ring term.
+struct ElementTerms {
+  double energy = 0;  // V·W (kElement) or V·W̄ (kNodal)
+  double J = 1;
+  Vector12d force;
+  Matrix12d stiffness;
+  bool valid = true;
+};
+
+// Runs `body(e)` for every element, colour by colour, in parallel within a colour. Elements
+// of one colour share no node, so their scatters never touch the same entry, and each entry
+// receives its contributions in colour order whatever the thread count: deterministic.
+template <typename Body>
+void forEachElementByColor(const FemModel& model, Body&& body) {
+  const auto& colors = model.getColors();
+  [[maybe_unused]] const int threads = threadCount(model);
+#pragma omp parallel num_threads(threads) if (threads > 1)
+  {
+    for (const std::vector<int>& color : colors) {
+      const int count = static_cast<int>(color.size());
+#pragma omp for schedule(static)
+      for (int k = 0; k < count; ++k) body(color[k]);
+    }
+  }
+}
+
+void scatterElement(const FemModel& model, int e, const ElementTerms& t, AssemblyOutput what,
+                    FemData* data) {
+  const TetMesh& mesh = model.getRestMesh();
+  for (int a = 0; a < 4; ++a) data->internal_force.segment<3>(3 * mesh.tets(a, e)) += t.force.segment<3>(3 * a);
+  if (what != AssemblyOutput::kForceAndStiffness) return;
+  const auto& scatter = model.getElementScatter();
+  double* values = data->stiffness.valuePtr();
+  const int* local = scatter.local.data() + 78 * static_cast<size_t>(e);
+  const int* dest = scatter.dest.data() + 78 * static_cast<size_t>(e);
+  const double* K = t.stiffness.data();  // column-major: entry (r, c) at c·12 + r; K is symmetric
+  for (int k = 0; k < 78; ++k) values[dest[k]] += K[local[k]];
+}
+
+void assembleElementFormulation(const FemModel& model, const Eigen::VectorXd& x, AssemblyOutput what,
+                                FemData* data, std::vector<char>* invalid) {
+  const Material& material = model.getMaterial();
+  const TetMesh& mesh = model.getRestMesh();
+  forEachElementByColor(model, [&](int e) {
+    const Matrix34d xe = gatherNodes(mesh, x, e);
+    const Matrix43d& G = model.getShapeGradients()[e];
+    const double V = model.getRestVolumes()[e];
+    const Eigen::Matrix3d F = calcTetDeformationGradient(xe, G);
+    ElementTerms t;
+    t.J = F.determinant();
+    data->element_J[e] = t.J;
+    if (!(t.J > 0)) {
+      (*invalid)[e] = 1;
+      data->element_energy[e] = 0;
+      return;
+    }
+    t.energy = V * material.calcEnergyDensity(F);
+    data->element_energy[e] = t.energy;
+    if (what == AssemblyOutput::kEnergy) return;
+    Eigen::Matrix3d P;
+    Matrix9d A;
+    if (what == AssemblyOutput::kForceAndStiffness) {
+      material.calcStressAndTangent(F, &P, &A);
+      t.stiffness = calcTetStiffness(A, G, V);
+    } else {
+      P = material.calcFirstPiolaStress(F);
+    }
+    t.force = calcTetInternalForce(P, G, V);
+    if (!P.allFinite()) (*invalid)[e] = 1;
+    scatterElement(model, e, t, what, data);
+  });
+}
+
+// Nodal volume ratios Ĵ_n = Σ_{e∋n} v_e/4 / V̂_n from the element volume ratios.
+Eigen::VectorXd calcNodalVolumeRatio(const FemModel& model, const Eigen::VectorXd& element_J) {
+  const auto& nodal = model.getNodalPatches();
+  const int num_nodes = model.numNodes();
+  Eigen::VectorXd J_node(num_nodes);
+  for (int n = 0; n < num_nodes; ++n) {
+    double v = 0;
+    for (int k = nodal.element_start[n]; k < nodal.element_start[n + 1]; ++k) {
+      const int e = nodal.elements[k];
+      v += element_J[e] * model.getRestVolumes()[e] / 4;
+    }
+    J_node[n] = v / nodal.rest_nodal_volume[n];
+  }
+  return J_node;
+}
+
+void assembleNodalFormulation(const FemModel& model, const Eigen::VectorXd& x, AssemblyOutput what,
+                              FemData* data, std::vector<char>* invalid) {
+  const auto& material = static_cast<const UncoupledMaterial&>(model.getMaterial());
+  const VolumetricEnergy& U = material.getVolumetricEnergy();
+  const TetMesh& mesh = model.getRestMesh();
+  const auto& nodal = model.getNodalPatches();
+  const int num_nodes = model.numNodes();
+  const int num_elements = model.numElements();
+
+  for (int e = 0; e < num_elements; ++e) {
+    data->element_J[e] = calcTetDeformationGradient(gatherNodes(mesh, x, e), model.getShapeGradients()[e]).determinant();
+  }
+  const Eigen::VectorXd J_node = calcNodalVolumeRatio(model, data->element_J);
+  Eigen::VectorXd pressure(num_nodes);
+  double volumetric_energy = 0;
+  bool nodes_valid = true;
+  for (int n = 0; n < num_nodes; ++n) {
+    if (!(J_node[n] > 0)) {
+      nodes_valid = false;
+      pressure[n] = 0;
+      continue;
+    }
+    pressure[n] = U.calcPressure(J_node[n]);
+    volumetric_energy += nodal.rest_nodal_volume[n] * U.calcEnergy(J_node[n]);
+  }
+
+  // Element stage: isochoric terms plus the averaged nodal pressure acting on the element volume.
+  forEachElementByColor(model, [&](int e) {
+    const Matrix34d xe = gatherNodes(mesh, x, e);
+    const Matrix43d& G = model.getShapeGradients()[e];
+    const double V = model.getRestVolumes()[e];
+    const Eigen::Matrix3d F = calcTetDeformationGradient(xe, G);
+    ElementTerms t;
+    if (!(data->element_J[e] > 0)) {
+      (*invalid)[e] = 1;
+      data->element_energy[e] = 0;
+      return;
+    }
+    t.energy = V * material.calcIsochoricEnergyDensity(F);
+    data->element_energy[e] = t.energy;
+    if (what == AssemblyOutput::kEnergy) return;
+    Eigen::Matrix3d P;
+    Matrix9d A;
+    material.calcIsochoricStressAndTangent(F, &P, &A);
+    const double p_bar =
+        0.25 * (pressure[mesh.tets(0, e)] + pressure[mesh.tets(1, e)] + pressure[mesh.tets(2, e)] + pressure[mesh.tets(3, e)]);
+    t.force = calcTetInternalForce(P, G, V) - p_bar * calcTetVolumeGradient(xe);
+    if (what == AssemblyOutput::kForceAndStiffness) {
+      t.stiffness = calcTetStiffness(A, G, V) + p_bar * calcTetVolumeHessian(xe);
+    }
+    if (!P.allFinite()) (*invalid)[e] = 1;
+    scatterElement(model, e, t, what, data);
+  });
+  data->strain_energy = volumetric_energy;
+  if (!nodes_valid) {
+    for (int n = 0; n < num_nodes; ++n) {
+      if (J_node[n] > 0) continue;
+      (*invalid)[nodal.elements[nodal.element_start[n]]] = 1;
+    }
+  }
+  if (what != AssemblyOutput::kForceAndStiffness || !nodes_valid) return;
+
+  // Nodal stage: (U''(Ĵ_n)/V̂_n) g gᵀ with g = Σ_{e∋n} ¼ ∂v_e/∂x over the node's patch.
+  Eigen::VectorXd g;
+  double* values = data->stiffness.valuePtr();
+  for (int n = 0; n < num_nodes; ++n) {
+    const int* patch = nodal.patch_nodes.data() + nodal.patch_start[n];
+    const int patch_size = nodal.patch_start[n + 1] - nodal.patch_start[n];
+    g.setZero(3 * patch_size);
+    for (int k = nodal.element_start[n]; k < nodal.element_start[n + 1]; ++k) {
+      const int e = nodal.elements[k];
+      const Vector12d dv = calcTetVolumeGradient(gatherNodes(mesh, x, e));
+      for (int a = 0; a < 4; ++a) {
+        const int local = static_cast<int>(std::lower_bound(patch, patch + patch_size, mesh.tets(a, e)) - patch);
+        g.segment<3>(3 * local) += 0.25 * dv.segment<3>(3 * a);
+      }
+    }
+    const double c = U.calcPressureDerivative(J_node[n]) / nodal.rest_nodal_volume[n];
+    const int* dest = nodal.dest.data() + nodal.dest_start[n];
+    const int dofs = 3 * patch_size;
+    for (int r = 0; r < dofs; ++r) {
+      const double cg = c * g[r];
+      for (int col = r; col < dofs; ++col) values[*dest++] += cg * g[col];
+    }
+  }
+}
+
+}  // namespace
+
+FemData::FemData(const FemModel& model)
+    : internal_force(Eigen::VectorXd::Zero(model.numDofs())),
+      stiffness(model.getStiffnessPattern()),
+      element_energy(Eigen::VectorXd::Zero(model.numElements())),
+      element_J(Eigen::VectorXd::Ones(model.numElements())) {}
+
+void calcFemState(const FemModel& model, const Eigen::VectorXd& x, AssemblyOutput what, FemData* data) {
+  JAWSIM_ASSERT(x.size() == model.numDofs());
+  data->internal_force.setZero();
+  if (what == AssemblyOutput::kForceAndStiffness) {
+    std::fill(data->stiffness.valuePtr(), data->stiffness.valuePtr() + data->stiffness.nonZeros(), 0.0);
+  }
+  data->strain_energy = 0;
+  std::vector<char> invalid(model.numElements(), 0);
+  if (model.getOptions().volumetric == VolumetricFormulation::kNodal) {
+    assembleNodalFormulation(model, x, what, data, &invalid);
+  } else {
+    assembleElementFormulation(model, x, what, data, &invalid);
+  }
+  data->strain_energy += data->element_energy.sum();
+  const auto it = std::find(invalid.begin(), invalid.end(), 1);
+  data->first_invalid_element = it == invalid.end() ? -1 : static_cast<int>(it - invalid.begin());
+}
+
+std::vector<Eigen::Matrix3d> calcElementCauchyStress(const FemModel& model, const Eigen::VectorXd& x) {
+  const TetMesh& mesh = model.getRestMesh();
+  const int num_elements = model.numElements();
+  std::vector<Eigen::Matrix3d> sigma(num_elements);
+  std::vector<Eigen::Matrix3d> F(num_elements);
+  Eigen::VectorXd J(num_elements);
+  for (int e = 0; e < num_elements; ++e) {
+    F[e] = calcTetDeformationGradient(gatherNodes(mesh, x, e), model.getShapeGradients()[e]);
+    J[e] = F[e].determinant();
+  }
+  if (model.getOptions().volumetric == VolumetricFormulation::kNodal) {
+    const auto& material = static_cast<const UncoupledMaterial&>(model.getMaterial());
+    const Eigen::VectorXd J_node = calcNodalVolumeRatio(model, J);
+    for (int e = 0; e < num_elements; ++e) {
+      Eigen::Matrix3d P;
+      Matrix9d A;
+      material.calcIsochoricStressAndTangent(F[e], &P, &A);
+      double p_bar = 0;
+      for (int a = 0; a < 4; ++a) p_bar += 0.25 * material.getVolumetricEnergy().calcPressure(J_node[mesh.tets(a, e)]);
+      sigma[e] = P * F[e].transpose() / J[e] + p_bar * Eigen::Matrix3d::Identity();
+    }
+  } else {
+    for (int e = 0; e < num_elements; ++e) {
+      sigma[e] = model.getMaterial().calcFirstPiolaStress(F[e]) * F[e].transpose() / J[e];
+    }
+  }
+  return sigma;
+}
+
+}  // namespace jawsim::fem

@@ -1,0 +1,117 @@
+#include "jawsim/fem_disk/solver/cholmod_solver.h"
+
+#include <stdexcept>
+
+#include <cholmod.h>
+
+#include "jawsim/fem_disk/core/error.h"
+
+namespace jawsim::fem {
+
+struct CholmodSolver::Impl {
+  cholmod_common common;
+  cholmod_factor* factor = nullptr;
+  cholmod_dense* solution = nullptr;
+  cholmod_dense* workspace_y = nullptr;
+  cholmod_dense* workspace_e = nullptr;
+  int failed_column = -1;
+
+  Impl() {
+    cholmod_start(&common);
+    common.print = 0;
+    common.error_handler = nullptr;  // errors are reported through common.status
+    common.supernodal = CHOLMOD_AUTO;
+    common.final_ll = 1;  // keep L Lᵀ form
+  }
+  ~Impl() {
+    cholmod_free_dense(&solution, &common);
+    cholmod_free_dense(&workspace_y, &common);
+    cholmod_free_dense(&workspace_e, &common);
+    cholmod_free_factor(&factor, &common);
+    cholmod_finish(&common);
+  }
+
+  // A non-owning CHOLMOD view of an Eigen upper-triangular CSC matrix (no copy).
+  static cholmod_sparse view(const SparseMatrix& upper) {
+    JAWSIM_ASSERT(upper.isCompressed() && upper.rows() == upper.cols());
+    cholmod_sparse A{};
+    A.nrow = static_cast<size_t>(upper.rows());
+    A.ncol = static_cast<size_t>(upper.cols());
+    A.nzmax = static_cast<size_t>(upper.nonZeros());
+    A.p = const_cast<int*>(upper.outerIndexPtr());
+    A.i = const_cast<int*>(upper.innerIndexPtr());
+    A.x = const_cast<double*>(upper.valuePtr());
+    A.stype = 1;  // symmetric, upper triangle stored
+    A.itype = CHOLMOD_INT;
+    A.xtype = CHOLMOD_REAL;
+    A.dtype = CHOLMOD_DOUBLE;
+    A.sorted = 1;
+    A.packed = 1;
+    return A;
+  }
+};
+
+CholmodSolver::CholmodSolver() : impl_(std::make_unique<Impl>()) {}
+CholmodSolver::~CholmodSolver() = default;
+
+void CholmodSolver::analyzePattern(const SparseMatrix& upper) {
+  cholmod_free_factor(&impl_->factor, &impl_->common);
+  cholmod_sparse A = Impl::view(upper);
+  impl_->factor = cholmod_analyze(&A, &impl_->common);
+  if (impl_->factor == nullptr || impl_->common.status < CHOLMOD_OK) {
+    throw std::runtime_error("CHOLMOD symbolic analysis failed (status " +
+                             std::to_string(impl_->common.status) + "), probably out of memory");
+  }
+}
+
+bool CholmodSolver::factorize(const SparseMatrix& upper) {
+  JAWSIM_ASSERT(impl_->factor != nullptr);
+  JAWSIM_ASSERT(static_cast<size_t>(upper.rows()) == impl_->factor->n);
+  cholmod_sparse A = Impl::view(upper);
+  cholmod_factorize(&A, impl_->factor, &impl_->common);
+  if (impl_->common.status == CHOLMOD_NOT_POSDEF) {
+    impl_->failed_column = static_cast<int>(impl_->factor->minor);
+    return false;
+  }
+  if (impl_->common.status < CHOLMOD_OK) {
+    throw std::runtime_error("CHOLMOD numeric factorisation failed (status " +
+                             std::to_string(impl_->common.status) + ")");
+  }
+  impl_->failed_column = -1;
+  return true;
+}
+
+void CholmodSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd* x) {
+  JAWSIM_ASSERT(impl_->factor != nullptr && impl_->failed_column < 0);
+  JAWSIM_ASSERT(static_cast<size_t>(b.size()) == impl_->factor->n);
+  cholmod_dense B{};
+  B.nrow = static_cast<size_t>(b.size());
+  B.ncol = 1;
+  B.nzmax = B.nrow;
+  B.d = B.nrow;
+  B.x = const_cast<double*>(b.data());
+  B.xtype = CHOLMOD_REAL;
+  B.dtype = CHOLMOD_DOUBLE;
+  // solve2 reuses the solution and workspace buffers between calls (no allocation per solve).
+  const int ok = cholmod_solve2(CHOLMOD_A, impl_->factor, &B, nullptr, &impl_->solution, nullptr,
+                                &impl_->workspace_y, &impl_->workspace_e, &impl_->common);
+  if (!ok) throw std::runtime_error("CHOLMOD solve failed (status " + std::to_string(impl_->common.status) + ")");
+  *x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(impl_->solution->x), b.size());
+}
+
+bool CholmodSolver::isAnalyzed() const { return impl_->factor != nullptr; }
+int CholmodSolver::getFailedColumn() const { return impl_->failed_column; }
+
+long CholmodSolver::getFactorNonZeros() const {
+  const cholmod_factor* L = impl_->factor;
+  if (L == nullptr) return 0;
+  if (L->is_super) return static_cast<long>(L->xsize);
+  long nnz = 0;
+  const int* count = static_cast<const int*>(L->nz);
+  for (size_t j = 0; j < L->n; ++j) nnz += count[j];
+  return nnz;
+}
+
+bool CholmodSolver::isSupernodal() const { return impl_->factor != nullptr && impl_->factor->is_super; }
+
+}  // namespace jawsim::fem
