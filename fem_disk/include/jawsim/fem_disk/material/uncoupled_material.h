@@ -1,6 +1,7 @@
 #pragma once
 /// @file
 /// Uncoupled hyperelasticity (FEBio's split): W(F) = W̄(F̄) + U(J), with F̄ = J^(−1/3) F.
+/// References: FEBio Theory Manual, "Uncoupled hyperelastic materials"; Holzapfel 2000, §6.4.
 
 #include "jawsim/fem_disk/material/material.h"
 #include "jawsim/fem_disk/material/volumetric_energy.h"
@@ -11,18 +12,29 @@ namespace jawsim::fem {
 /// only) and a volumetric part U(J). The split lets the element use a different volume
 /// measure for U (the nodal-averaged pressure of `VolumetricFormulation::kNodal`), which is
 /// how linear tets avoid volumetric locking.
+///
+/// Inversion: for J = det F ≤ 0 every function returns non-finite values (NaN). The element
+/// layer detects them (or J ≤ 0 itself) and reports the inverted element; a material has no
+/// element or node to name.
 class UncoupledMaterial : public Material {
  public:
   explicit UncoupledMaterial(VolumetricEnergy volumetric) : volumetric_(volumetric) {}
 
   const VolumetricEnergy& getVolumetricEnergy() const { return volumetric_; }
 
-  /// Isochoric energy density W̄(F) [J/m³], its stress ∂W̄/∂F [Pa] and tangent ∂²W̄/∂F² [Pa].
+  /// Isochoric energy density W̄(F) [J/m³], its stress ∂W̄/∂F [Pa] and tangent ∂²W̄/∂F² [Pa]
+  /// (layout of `vecIndex`). Because W̄ depends on F̄ only, W̄(αF) = W̄(F) for α > 0 and
+  /// ∂W̄/∂F : F = 0. NaN for J ≤ 0.
   virtual double calcIsochoricEnergyDensity(const Eigen::Matrix3d& F) const = 0;
   virtual void calcIsochoricStressAndTangent(const Eigen::Matrix3d& F, Eigen::Matrix3d* P,
                                              Matrix9d* A) const = 0;
+  /// ∂W̄/∂F alone [Pa]. The default calls `calcIsochoricStressAndTangent` and drops the
+  /// tangent; materials override it where the stress alone is much cheaper (residual-only
+  /// evaluations such as line searches).
+  virtual Eigen::Matrix3d calcIsochoricStress(const Eigen::Matrix3d& F) const;
 
-  // Material: W = W̄ + U(J), P = P̄ + U'(J) J F⁻ᵀ, A = Ā + ∂(U'(J) J F⁻ᵀ)/∂F.
+  // Material: W = W̄ + U(J), P = P̄ + U'(J) J F⁻ᵀ, A = Ā + ∂(U'(J) J F⁻ᵀ)/∂F
+  //   = Ā + U''(J) J² F⁻ᵀ ⊗ F⁻ᵀ + U'(J) ∂(J F⁻ᵀ)/∂F  (see volumetric_stress.h).
   double calcEnergyDensity(const Eigen::Matrix3d& F) const final;
   Eigen::Matrix3d calcFirstPiolaStress(const Eigen::Matrix3d& F) const final;
   Matrix9d calcFirstPiolaTangent(const Eigen::Matrix3d& F) const final;

@@ -15,7 +15,9 @@ enum class VolumetricLaw { kQuadratic, kLogarithmic };
 VolumetricLaw parseVolumetricLaw(const std::string& text, const std::string& where);
 std::string toString(VolumetricLaw law);
 
-/// U(J) and its first two derivatives. κ must be > 0 and J > 0.
+/// U(J) and its first two derivatives. κ must be > 0 and finite (the constructor throws
+/// InputError naming κ otherwise). For J ≤ 0 (an inverted volume) every function returns NaN,
+/// for both laws, so an inversion can never pass as a finite energy.
 class VolumetricEnergy {
  public:
   VolumetricEnergy(VolumetricLaw law, double bulk_modulus_pa);
@@ -24,8 +26,10 @@ class VolumetricEnergy {
   double getBulkModulus() const { return kappa_; }  ///< κ [Pa]
 
   double calcEnergy(double J) const;             ///< U(J) [J/m³]
-  double calcPressure(double J) const;           ///< U'(J) [Pa] (the hydrostatic pressure)
-  double calcPressureDerivative(double J) const; ///< U''(J) [Pa]
+  /// U'(J) [Pa], the hydrostatic pressure: κ (J − 1) or κ ln(J) / J.
+  double calcPressure(double J) const;
+  /// U''(J) [Pa]: κ or κ (1 − ln J) / J².
+  double calcPressureDerivative(double J) const;
 
  private:
   VolumetricLaw law_;

@@ -1,0 +1,53 @@
+#include "jawsim/fem_disk/material/uncoupled_material.h"
+
+#include <limits>
+
+#include "jawsim/fem_disk/material/volumetric_stress.h"
+
+namespace jawsim::fem {
+
+namespace {
+constexpr double kNotANumber = std::numeric_limits<double>::quiet_NaN();
+}  // namespace
+
+Eigen::Matrix3d UncoupledMaterial::calcIsochoricStress(const Eigen::Matrix3d& F) const {
+  Eigen::Matrix3d P;
+  Matrix9d A;
+  calcIsochoricStressAndTangent(F, &P, &A);
+  return P;
+}
+
+double UncoupledMaterial::calcEnergyDensity(const Eigen::Matrix3d& F) const {
+  const double J = F.determinant();
+  if (!(J > 0)) return kNotANumber;
+  return calcIsochoricEnergyDensity(F) + volumetric_.calcEnergy(J);
+}
+
+Eigen::Matrix3d UncoupledMaterial::calcFirstPiolaStress(const Eigen::Matrix3d& F) const {
+  const Eigen::Matrix3d H = calcCofactor(F);
+  const double J = F.col(0).dot(H.col(0));
+  if (!(J > 0)) return Eigen::Matrix3d::Constant(kNotANumber);
+  return calcIsochoricStress(F) + volumetric_.calcPressure(J) * H;
+}
+
+Matrix9d UncoupledMaterial::calcFirstPiolaTangent(const Eigen::Matrix3d& F) const {
+  Eigen::Matrix3d P;
+  Matrix9d A;
+  calcStressAndTangent(F, &P, &A);
+  return A;
+}
+
+void UncoupledMaterial::calcStressAndTangent(const Eigen::Matrix3d& F, Eigen::Matrix3d* P,
+                                             Matrix9d* A) const {
+  const double J = F.determinant();
+  if (!(J > 0)) {
+    P->setConstant(kNotANumber);
+    A->setConstant(kNotANumber);
+    return;
+  }
+  calcIsochoricStressAndTangent(F, P, A);
+  addVolumetricStressAndTangent(F, J, volumetric_.calcPressure(J),
+                                volumetric_.calcPressureDerivative(J), P, A);
+}
+
+}  // namespace jawsim::fem
