@@ -17,6 +17,7 @@ option(JAWSIM_WERROR "Treat warnings in project code as errors" OFF)
 option(JAWSIM_USE_OPENMP "Multithreaded FEM assembly (bitwise deterministic)" ON)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
 include(GNUInstallDirs)
 include(JawsimWarnings)
 
@@ -25,6 +26,7 @@ find_package(SuiteSparse REQUIRED COMPONENTS CHOLMOD UMFPACK)
 if(JAWSIM_USE_OPENMP)
   find_package(OpenMP REQUIRED COMPONENTS CXX)
 endif()
+include(JawsimSimbody)
 find_program(JAWSIM_TETGEN_EXECUTABLE tetgen
              DOC "TetGen program, run as a separate process (AGPL-3: never linked)")
 

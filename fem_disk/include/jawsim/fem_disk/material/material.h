@@ -8,6 +8,8 @@
 #include <string>
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>  // cross products
+#include <Eigen/LU>        // determinants and inverses
 
 namespace jawsim::fem {
 

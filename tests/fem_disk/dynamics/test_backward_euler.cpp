@@ -1,0 +1,136 @@
+// Backward Euler on a free-floating elastic body: linear momentum is conserved to round-off,
+// angular momentum to O(h) (backward Euler's known first-order drift, which the test measures
+// by halving h), and the total energy decays monotonically without external work.
+#include "jawsim/fem_disk/dynamics/backward_euler.h"
+
+#include <gtest/gtest.h>
+
+#include "jawsim/fem_disk/material/mooney_rivlin.h"
+#include "jawsim/fem_disk/assembly/fem_assembly.h"
+#include "jawsim/fem_disk/mesh/box_mesh.h"
+
+namespace jawsim::fem {
+namespace {
+
+FemModel diskBlock(VolumetricFormulation formulation) {
+  FemModelOptions options;
+  options.density_kg_per_m3 = 1150;
+  options.volumetric = formulation;
+  auto material = std::make_shared<MooneyRivlinMaterial>(9e5, 9e2, VolumetricEnergy(VolumetricLaw::kQuadratic, 9e7));
+  return FemModel(makeBoxTetMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d(6e-3, 4e-3, 2e-3), Eigen::Vector3i(3, 2, 2)),
+                  material, options, "block");
+}
+
+// A spinning, translating block with a deformation mode excited (velocities in m/s).
+FemBodyState initialState(const FemModel& model) {
+  FemBodyState state{model.getRestPositions(), Eigen::VectorXd::Zero(model.numDofs())};
+  const Eigen::Vector3d omega(20, -10, 30), v0(0.1, 0.05, -0.2), center(3e-3, 2e-3, 1e-3);
+  for (int n = 0; n < model.numNodes(); ++n) {
+    const Eigen::Vector3d r = state.x.segment<3>(3 * n) - center;
+    state.v.segment<3>(3 * n) = v0 + omega.cross(r) + Eigen::Vector3d(0, 0, 50 * r.x() * r.x());
+  }
+  return state;
+}
+
+Eigen::Vector3d linearMomentum(const FemModel& model, const Eigen::VectorXd& v) {
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int n = 0; n < model.numNodes(); ++n) p += model.getLumpedMass()[n] * v.segment<3>(3 * n);
+  return p;
+}
+
+Eigen::Vector3d angularMomentum(const FemModel& model, const FemBodyState& s) {
+  Eigen::Vector3d L = Eigen::Vector3d::Zero();
+  for (int n = 0; n < model.numNodes(); ++n)
+    L += model.getLumpedMass()[n] * s.x.segment<3>(3 * n).cross(s.v.segment<3>(3 * n));
+  return L;
+}
+
+double totalEnergy(const FemModel& model, const BackwardEulerIntegrator& be, const FemBodyState& s) {
+  FemData data(model);
+  calcFemState(model, s.x, AssemblyOutput::kEnergy, &data);
+  return be.calcKineticEnergy(s.v) + data.strain_energy;
+}
+
+// Runs to t_end with step h and returns the relative change of angular momentum.
+double angularDrift(const FemModel& model, BackwardEulerMode mode, double h, double t_end) {
+  BackwardEulerOptions options;
+  options.mode = mode;
+  BackwardEulerIntegrator be(model, options);
+  FemBodyState s = initialState(model);
+  const Eigen::Vector3d L0 = angularMomentum(model, s), p0 = linearMomentum(model, s.v);
+  const int steps = static_cast<int>(std::lround(t_end / h));
+  for (int k = 0; k < steps; ++k) {
+    const StepReport r = be.step(h, {}, {}, {}, &s);
+    EXPECT_TRUE(r.ok) << r.failure;
+    EXPECT_LT((linearMomentum(model, s.v) - p0).norm(), 1e-12 * p0.norm());
+  }
+  return (angularMomentum(model, s) - L0).norm() / L0.norm();
+}
+
+TEST(BackwardEuler, ConservesLinearMomentumAndAngularMomentumToFirstOrder) {
+  for (auto formulation : {VolumetricFormulation::kElement, VolumetricFormulation::kNodal}) {
+    const FemModel model = diskBlock(formulation);
+    for (auto mode : {BackwardEulerMode::kLinearized, BackwardEulerMode::kFullNewton}) {
+      const double t_end = 0.02;
+      const double coarse = angularDrift(model, mode, 1e-4, t_end);
+      const double fine = angularDrift(model, mode, 0.5e-4, t_end);
+      EXPECT_LT(coarse, 0.05);
+      // First order: halving h roughly halves the drift.
+      EXPECT_GT(coarse / fine, 1.6);
+      EXPECT_LT(coarse / fine, 2.5);
+    }
+  }
+}
+
+TEST(BackwardEuler, EnergyDecaysMonotonicallyWithoutExternalWork) {
+  for (auto mode : {BackwardEulerMode::kLinearized, BackwardEulerMode::kFullNewton}) {
+    const FemModel model = diskBlock(VolumetricFormulation::kNodal);
+    BackwardEulerOptions options;
+    options.mode = mode;
+    BackwardEulerIntegrator be(model, options);
+    FemBodyState s = initialState(model);
+    double previous = totalEnergy(model, be, s);
+    const double initial = previous;
+    for (int k = 0; k < 200; ++k) {
+      ASSERT_TRUE(be.step(1e-4, {}, {}, {}, &s).ok);
+      const double energy = totalEnergy(model, be, s);
+      EXPECT_LE(energy, previous * (1 + 1e-12)) << "step " << k;
+      previous = energy;
+    }
+    EXPECT_LT(previous, initial);
+  }
+}
+
+TEST(BackwardEuler, FullNewtonSatisfiesTheImplicitEquation) {
+  const FemModel model = diskBlock(VolumetricFormulation::kElement);
+  BackwardEulerOptions options;
+  options.mode = BackwardEulerMode::kFullNewton;
+  options.mass = MassMatrixType::kConsistent;
+  BackwardEulerIntegrator be(model, options);
+  FemBodyState s = initialState(model);
+  const FemBodyState before = s;
+  const double h = 2e-4;
+  const StepReport report = be.step(h, {}, {}, {}, &s);
+  ASSERT_TRUE(report.ok);
+  EXPECT_GT(report.newton_iterations, 1);
+  // M (v⁺ − v) = h f_int(x⁺) with the consistent mass.
+  FemData data(model);
+  calcFemState(model, s.x, AssemblyOutput::kForce, &data);
+  const Eigen::VectorXd lhs = model.getConsistentMass().selfadjointView<Eigen::Upper>() * (s.v - before.v);
+  EXPECT_LT((lhs - h * data.internal_force).norm(), 1e-8 * lhs.norm());
+  EXPECT_LT((s.x - before.x - h * s.v).norm(), 1e-15);
+}
+
+TEST(BackwardEuler, PrescribedVelocitiesAreImposed) {
+  const FemModel model = diskBlock(VolumetricFormulation::kElement);
+  BackwardEulerIntegrator be(model, {});
+  FemBodyState s{model.getRestPositions(), Eigen::VectorXd::Zero(model.numDofs())};
+  const std::vector<int> fixed = {0, 1, 2};
+  const std::vector<double> velocity = {0.01, 0, -0.02};
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(be.step(1e-3, fixed, velocity, {}, &s).ok);
+  EXPECT_NEAR(s.x[0] - model.getRestPositions()[0], 0.01 * 10e-3, 1e-15);
+  EXPECT_NEAR(s.x[2] - model.getRestPositions()[2], -0.02 * 10e-3, 1e-15);
+}
+
+}  // namespace
+}  // namespace jawsim::fem

@@ -1,0 +1,113 @@
+// CHOLMOD and UMFPACK wrappers against dense factorisations; pattern reuse across numeric
+// refactorisations; detection of non-positive-definite matrices; the LU fallback.
+#include <random>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "jawsim/fem_disk/solver/cholmod_solver.h"
+#include "jawsim/fem_disk/solver/linear_system.h"
+#include "jawsim/fem_disk/solver/umfpack_solver.h"
+
+namespace jawsim::fem {
+namespace {
+
+// A 3-D grid Laplacian plus `shift`·I (SPD for shift > 0), in upper-triangular storage.
+SparseMatrix gridMatrix(int n, double shift, double scale = 1.0) {
+  const int size = n * n * n;
+  std::vector<Eigen::Triplet<double>> entries;
+  const auto index = [n](int i, int j, int k) { return (i * n + j) * n + k; };
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int k = 0; k < n; ++k) {
+        const int r = index(i, j, k);
+        entries.emplace_back(r, r, scale * (6 + shift));
+        if (i + 1 < n) entries.emplace_back(r, index(i + 1, j, k), -scale);
+        if (j + 1 < n) entries.emplace_back(r, index(i, j + 1, k), -scale);
+        if (k + 1 < n) entries.emplace_back(r, index(i, j, k + 1), -scale);
+      }
+  SparseMatrix A(size, size);
+  A.setFromTriplets(entries.begin(), entries.end());
+  A.makeCompressed();
+  return A;
+}
+
+Eigen::VectorXd randomVector(Eigen::Index n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> g;
+  Eigen::VectorXd v(n);
+  for (Eigen::Index i = 0; i < n; ++i) v[i] = g(rng);
+  return v;
+}
+
+TEST(CholmodSolver, SolvesAndRefactorisesWithTheSameAnalysis) {
+  SparseMatrix A = gridMatrix(8, 0.5);
+  const Eigen::VectorXd b = randomVector(A.rows(), 1);
+  CholmodSolver solver;
+  solver.analyzePattern(A);
+  ASSERT_TRUE(solver.factorize(A));
+  Eigen::VectorXd x;
+  solver.solve(b, &x);
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(A.selfadjointView<Eigen::Upper>());
+  EXPECT_LT((dense * x - b).norm(), 1e-12 * b.norm());
+  EXPECT_GT(solver.getFactorNonZeros(), A.nonZeros());
+  // New values, same pattern: refactorise without a new analysis.
+  const SparseMatrix A2 = gridMatrix(8, 2.0, 3.0);
+  ASSERT_TRUE(solver.factorize(A2));
+  solver.solve(b, &x);
+  const Eigen::VectorXd expected = Eigen::MatrixXd(A2.selfadjointView<Eigen::Upper>()).llt().solve(b);
+  EXPECT_LT((x - expected).norm(), 1e-12 * expected.norm());
+}
+
+TEST(CholmodSolver, ReportsANonPositiveDefiniteMatrix) {
+  const SparseMatrix A = gridMatrix(5, -3.0);  // Laplacian eigenvalues start near 0: shifted indefinite
+  CholmodSolver solver;
+  solver.analyzePattern(A);
+  EXPECT_FALSE(solver.factorize(A));
+  EXPECT_GE(solver.getFailedColumn(), 0);
+  EXPECT_LT(solver.getFailedColumn(), A.rows());
+}
+
+TEST(UmfpackSolver, SolvesAnUnsymmetricSystem) {
+  const SparseMatrix upper = gridMatrix(6, 1.0);
+  GeneralSparseMatrix A = upper.selfadjointView<Eigen::Upper>();
+  // Make it unsymmetric: scale the strictly lower part.
+  for (int col = 0; col < A.outerSize(); ++col)
+    for (GeneralSparseMatrix::InnerIterator it(A, col); it; ++it)
+      if (it.row() > col) it.valueRef() *= 0.3;
+  A.makeCompressed();
+  const Eigen::VectorXd b = randomVector(A.rows(), 2);
+  UmfpackSolver solver;
+  solver.analyzePattern(A);
+  ASSERT_TRUE(solver.factorize(A));
+  Eigen::VectorXd x;
+  solver.solve(b, &x);
+  EXPECT_LT((Eigen::MatrixXd(A) * x - b).norm(), 1e-12 * b.norm());
+}
+
+TEST(SymmetricSolver, FallsBackToLuForIndefiniteMatrices) {
+  const SparseMatrix A = gridMatrix(5, -3.0);
+  const Eigen::VectorXd b = randomVector(A.rows(), 3);
+  SymmetricSolver solver;
+  Eigen::VectorXd x;
+  solver.solve(A, b, &x);
+  EXPECT_EQ(solver.getIndefiniteFallbacks(), 1);
+  EXPECT_LT((Eigen::MatrixXd(A.selfadjointView<Eigen::Upper>()) * x - b).norm(), 1e-10 * b.norm());
+}
+
+TEST(EliminateFixedDofs, ReplacesRowsAndColumnsByTheIdentity) {
+  SparseMatrix A = gridMatrix(3, 1.0);
+  std::vector<char> fixed(A.rows(), 0);
+  fixed[4] = fixed[13] = 1;
+  eliminateFixedDofs(fixed, &A);
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(A.selfadjointView<Eigen::Upper>());
+  for (int i = 0; i < dense.rows(); ++i) {
+    for (int dof : {4, 13}) {
+      EXPECT_EQ(dense(i, dof), i == dof ? 1.0 : 0.0);
+      EXPECT_EQ(dense(dof, i), i == dof ? 1.0 : 0.0);
+    }
+  }
+}
+
+}  // namespace
+}  // namespace jawsim::fem
