@@ -4,13 +4,21 @@
 /// J far from 1, near-inversion and large rotations; vec(F) conversions; Cauchy stress.
 
 #include <cmath>
+#include <functional>
+#include <memory>
+#include <ostream>
 #include <random>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <gtest/gtest.h>
 
+#include "jawsim/fem_disk/material/linear_elastic.h"
 #include "jawsim/fem_disk/material/material.h"
+#include "jawsim/fem_disk/material/mooney_rivlin.h"
+#include "jawsim/fem_disk/material/neo_hookean.h"
 
 namespace jawsim::test {
 
@@ -65,6 +73,64 @@ inline std::vector<Eigen::Matrix3d> makeDeformationSamples(unsigned seed = 2019)
     for (double anisotropy : anisotropies) samples.push_back(makeDeformation(J, anisotropy, rng));
   }
   return samples;
+}
+
+/// A named material factory for parameterised tests.
+struct MaterialCase {
+  std::string name;
+  std::function<std::shared_ptr<const fem::Material>()> make;
+};
+
+inline std::ostream& operator<<(std::ostream& os, const MaterialCase& c) { return os << c.name; }
+
+// (A named function, not a lambda: gtest's macro already has a parameter called `info`.)
+inline std::string caseName(const ::testing::TestParamInfo<MaterialCase>& param_info) {
+  return param_info.param.name;
+}
+
+/// One instance of every material, with edge cases (auxetic ν, near incompressibility, the
+/// paper's disk parameters, C1 = 0, C2 = 0, both volumetric laws).
+inline std::vector<MaterialCase> allMaterials() {
+  using fem::VolumetricEnergy;
+  using fem::VolumetricLaw;
+  return {
+      {"linear_elastic", [] { return std::make_shared<fem::LinearElasticMaterial>(3.0, 0.3); }},
+      {"linear_elastic_auxetic",
+       [] { return std::make_shared<fem::LinearElasticMaterial>(2.0, -0.4); }},
+      {"neo_hookean", [] { return std::make_shared<fem::NeoHookeanMaterial>(3.0, 0.3); }},
+      {"neo_hookean_nearly_incompressible",
+       [] { return std::make_shared<fem::NeoHookeanMaterial>(2.7e6, 0.49); }},
+      {"mooney_rivlin_quadratic",
+       [] {
+         return std::make_shared<fem::MooneyRivlinMaterial>(
+             1.0, 0.5, VolumetricEnergy(VolumetricLaw::kQuadratic, 20.0));
+       }},
+      {"mooney_rivlin_logarithmic",
+       [] {
+         return std::make_shared<fem::MooneyRivlinMaterial>(
+             1.0, 0.5, VolumetricEnergy(VolumetricLaw::kLogarithmic, 20.0));
+       }},
+      {"mooney_rivlin_paper_disk_logarithmic",
+       [] {
+         return std::make_shared<fem::MooneyRivlinMaterial>(
+             9e5, 9e2, VolumetricEnergy(VolumetricLaw::kLogarithmic, 9e7));
+       }},
+      {"mooney_rivlin_paper_disk_quadratic",
+       [] {
+         return std::make_shared<fem::MooneyRivlinMaterial>(
+             9e5, 9e2, VolumetricEnergy(VolumetricLaw::kQuadratic, 9e7));
+       }},
+      {"mooney_rivlin_c1_only",
+       [] {
+         return std::make_shared<fem::MooneyRivlinMaterial>(
+             2.0, 0.0, VolumetricEnergy(VolumetricLaw::kLogarithmic, 5.0));
+       }},
+      {"mooney_rivlin_c2_only",
+       [] {
+         return std::make_shared<fem::MooneyRivlinMaterial>(
+             0.0, 2.0, VolumetricEnergy(VolumetricLaw::kQuadratic, 5.0));
+       }},
+  };
 }
 
 /// Cauchy stress σ = P Fᵀ / J [Pa].

@@ -11,9 +11,6 @@
 #include <gtest/gtest.h>
 
 #include "fem_disk/material/material_test_support.h"
-#include "jawsim/fem_disk/material/linear_elastic.h"
-#include "jawsim/fem_disk/material/mooney_rivlin.h"
-#include "jawsim/fem_disk/material/neo_hookean.h"
 #include "support/finite_difference.h"
 
 namespace jawsim::test {
@@ -32,61 +29,6 @@ using fem::Matrix9d;
 // entry pair is caught (see DerivativeCheckDetectsAPerturbedTangent).
 constexpr double kFdStep = 1e-6;
 constexpr double kFdRelativeTolerance = 1e-6;
-
-struct MaterialCase {
-  std::string name;
-  std::function<std::shared_ptr<const fem::Material>()> make;
-};
-
-std::ostream& operator<<(std::ostream& os, const MaterialCase& c) { return os << c.name; }
-
-// (A named function, not a lambda: gtest's macro already has a parameter called `info`.)
-std::string caseName(const ::testing::TestParamInfo<MaterialCase>& param_info) {
-  return param_info.param.name;
-}
-
-std::vector<MaterialCase> allMaterials() {
-  using fem::VolumetricEnergy;
-  using fem::VolumetricLaw;
-  return {
-      {"linear_elastic", [] { return std::make_shared<fem::LinearElasticMaterial>(3.0, 0.3); }},
-      {"linear_elastic_auxetic",
-       [] { return std::make_shared<fem::LinearElasticMaterial>(2.0, -0.4); }},
-      {"neo_hookean", [] { return std::make_shared<fem::NeoHookeanMaterial>(3.0, 0.3); }},
-      {"neo_hookean_nearly_incompressible",
-       [] { return std::make_shared<fem::NeoHookeanMaterial>(2.7e6, 0.49); }},
-      {"mooney_rivlin_quadratic",
-       [] {
-         return std::make_shared<fem::MooneyRivlinMaterial>(
-             1.0, 0.5, VolumetricEnergy(VolumetricLaw::kQuadratic, 20.0));
-       }},
-      {"mooney_rivlin_logarithmic",
-       [] {
-         return std::make_shared<fem::MooneyRivlinMaterial>(
-             1.0, 0.5, VolumetricEnergy(VolumetricLaw::kLogarithmic, 20.0));
-       }},
-      {"mooney_rivlin_paper_disk_logarithmic",
-       [] {
-         return std::make_shared<fem::MooneyRivlinMaterial>(
-             9e5, 9e2, VolumetricEnergy(VolumetricLaw::kLogarithmic, 9e7));
-       }},
-      {"mooney_rivlin_paper_disk_quadratic",
-       [] {
-         return std::make_shared<fem::MooneyRivlinMaterial>(
-             9e5, 9e2, VolumetricEnergy(VolumetricLaw::kQuadratic, 9e7));
-       }},
-      {"mooney_rivlin_c1_only",
-       [] {
-         return std::make_shared<fem::MooneyRivlinMaterial>(
-             2.0, 0.0, VolumetricEnergy(VolumetricLaw::kLogarithmic, 5.0));
-       }},
-      {"mooney_rivlin_c2_only",
-       [] {
-         return std::make_shared<fem::MooneyRivlinMaterial>(
-             0.0, 2.0, VolumetricEnergy(VolumetricLaw::kQuadratic, 5.0));
-       }},
-  };
-}
 
 Eigen::VectorXd numericalStress(const fem::Material& m, const Eigen::Matrix3d& F) {
   return calcNumericalGradient(
