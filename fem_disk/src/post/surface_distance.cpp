@@ -60,6 +60,21 @@ double countDivisions(double length, double spacing) {
   return std::max(1.0, std::ceil(length / spacing));
 }
 
+// Neumaier's compensated sum: the means add up to millions of samples, and plain summation
+// would lose digits that the exact closed-form checks (parallel planes) can see.
+class CompensatedSum {
+ public:
+  void add(double value) {
+    const double t = sum_ + value;
+    compensation_ += std::abs(sum_) >= std::abs(value) ? (sum_ - t) + value : (value - t) + sum_;
+    sum_ = t;
+  }
+  double get() const { return sum_ + compensation_; }
+
+ private:
+  double sum_ = 0.0, compensation_ = 0.0;
+};
+
 // Accumulates the statistics of the distances at the samples.
 class DistanceAccumulator {
  public:
@@ -72,12 +87,12 @@ class DistanceAccumulator {
     min_ = std::min(min_, d);
     max_ = std::max(max_, d);
     ++samples_;
-    sum_ += d;
-    sum_squares_ += d * d;
+    sum_.add(d);
+    sum_squares_.add(d * d);
     if (area_weight >= 0.0) {  // a face sample
-      weighted_sum_ += area_weight * d;
-      weighted_sum_squares_ += area_weight * d * d;
-      total_weight_ += area_weight;
+      weighted_sum_.add(area_weight * d);
+      weighted_sum_squares_.add(area_weight * d * d);
+      total_weight_.add(area_weight);
     }
   }
 
@@ -86,12 +101,13 @@ class DistanceAccumulator {
     stats.min = min_;
     stats.max = max_;
     stats.samples = static_cast<int>(samples_);
-    if (total_weight_ > 0.0) {
-      stats.mean = weighted_sum_ / total_weight_;
-      stats.rms = std::sqrt(weighted_sum_squares_ / total_weight_);
+    const double total_weight = total_weight_.get();
+    if (total_weight > 0.0) {
+      stats.mean = weighted_sum_.get() / total_weight;
+      stats.rms = std::sqrt(weighted_sum_squares_.get() / total_weight);
     } else {
-      stats.mean = sum_ / static_cast<double>(samples_);
-      stats.rms = std::sqrt(sum_squares_ / static_cast<double>(samples_));
+      stats.mean = sum_.get() / static_cast<double>(samples_);
+      stats.rms = std::sqrt(sum_squares_.get() / static_cast<double>(samples_));
     }
     return stats;
   }
@@ -102,8 +118,8 @@ class DistanceAccumulator {
   double min_ = std::numeric_limits<double>::infinity();
   double max_ = 0.0;
   long long samples_ = 0;
-  double sum_ = 0.0, sum_squares_ = 0.0;
-  double weighted_sum_ = 0.0, weighted_sum_squares_ = 0.0, total_weight_ = 0.0;
+  CompensatedSum sum_, sum_squares_;
+  CompensatedSum weighted_sum_, weighted_sum_squares_, total_weight_;
 };
 
 // The BVH of a target mesh, with its input errors saying which mesh of the call was wrong.
