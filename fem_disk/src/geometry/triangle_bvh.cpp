@@ -43,6 +43,21 @@ struct Box {
   }
 };
 
+// The largest float ≤ x, and the smallest float ≥ x (saturating at ±∞ beyond float range), so
+// that a float box around double coordinates never shrinks.
+float roundDownToFloat(double x) {
+  if (x > std::numeric_limits<float>::max()) return std::numeric_limits<float>::max();
+  if (x < -std::numeric_limits<float>::max()) return -std::numeric_limits<float>::infinity();
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float roundUpToFloat(double x) {
+  if (x < -std::numeric_limits<float>::max()) return -std::numeric_limits<float>::max();
+  if (x > std::numeric_limits<float>::max()) return std::numeric_limits<float>::infinity();
+  const float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
 std::string describeTriangle(int triangle) {
   std::ostringstream os;
   os << "TriangleBvh: triangle " << triangle;
@@ -116,9 +131,13 @@ int TriangleBvh::buildNode(std::vector<BuildItem>& items, int begin, int end, in
     bounds.grow(items[static_cast<size_t>(i)].box);
     centroid_bounds.grow(items[static_cast<size_t>(i)].centroid);
   }
+  if (node_index == 0) {
+    bounds_min_ = bounds.lo;
+    bounds_max_ = bounds.hi;
+  }
   for (int k = 0; k < 3; ++k) {
-    nodes_[static_cast<size_t>(node_index)].lo[k] = bounds.lo[k];
-    nodes_[static_cast<size_t>(node_index)].hi[k] = bounds.hi[k];
+    nodes_[static_cast<size_t>(node_index)].lo[k] = roundDownToFloat(bounds.lo[k]);
+    nodes_[static_cast<size_t>(node_index)].hi[k] = roundUpToFloat(bounds.hi[k]);
   }
 
   const int count = end - begin;
@@ -215,20 +234,12 @@ int TriangleBvh::buildNode(std::vector<BuildItem>& items, int begin, int end, in
 double TriangleBvh::calcBoxDistanceSquared(const Node& node, const Eigen::Vector3d& query) {
   double distance_squared = 0.0;
   for (int k = 0; k < 3; ++k) {
-    const double below = node.lo[k] - query[k];
-    const double above = query[k] - node.hi[k];
+    const double below = static_cast<double>(node.lo[k]) - query[k];
+    const double above = query[k] - static_cast<double>(node.hi[k]);
     const double gap = below > 0.0 ? below : (above > 0.0 ? above : 0.0);
     distance_squared += gap * gap;
   }
   return distance_squared;
-}
-
-Eigen::Vector3d TriangleBvh::getBoundsMin() const {
-  return Eigen::Vector3d(nodes_[0].lo[0], nodes_[0].lo[1], nodes_[0].lo[2]);
-}
-
-Eigen::Vector3d TriangleBvh::getBoundsMax() const {
-  return Eigen::Vector3d(nodes_[0].hi[0], nodes_[0].hi[1], nodes_[0].hi[2]);
 }
 
 TriangleBvh::ClosestPoint TriangleBvh::findClosestPoint(const Eigen::Vector3d& query, int hint_triangle,

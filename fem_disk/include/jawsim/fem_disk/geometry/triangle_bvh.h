@@ -71,9 +71,9 @@ class TriangleBvh {
   int numNodes() const { return static_cast<int>(nodes_.size()); }
   /// Number of node levels from the root (1 for a single leaf).
   int getDepth() const { return depth_; }
-  /// Corners of the box around the whole surface.
-  Eigen::Vector3d getBoundsMin() const;
-  Eigen::Vector3d getBoundsMax() const;
+  /// Corners of the (exact) box around the whole surface, in mesh units.
+  const Eigen::Vector3d& getBoundsMin() const { return bounds_min_; }
+  const Eigen::Vector3d& getBoundsMax() const { return bounds_max_; }
 
   /// The deepest tree a query can walk (its stack size); construction guarantees it.
   static constexpr int kMaxDepth = 96;
@@ -81,10 +81,12 @@ class TriangleBvh {
  private:
   // A node's box and either its triangles (leaf: count > 0, triangles [first, first + count)
   // in leaf order) or its children (internal: count == 0, left child = this index + 1, right
-  // child = first).
-  struct Node {
-    double lo[3];
-    double hi[3];
+  // child = first). The box is stored in float, rounded outwards, so that it still encloses its
+  // triangles (pruning stays exact) while a node takes 32 bytes, half a cache line: queries
+  // from scattered points are bound by memory traffic, not arithmetic.
+  struct alignas(32) Node {
+    float lo[3];
+    float hi[3];
     int first;
     int count;
   };
@@ -101,6 +103,7 @@ class TriangleBvh {
   std::vector<Corners> corners_;               // by leaf order
   std::vector<int> leaf_to_mesh_triangle_;     // leaf order → mesh triangle index
   std::vector<int> mesh_triangle_to_leaf_;     // mesh triangle index → leaf order
+  Eigen::Vector3d bounds_min_, bounds_max_;
   int depth_ = 0;
 };
 
