@@ -50,7 +50,11 @@ TEST(SurfaceDistance, ConcentricSpheresAreTwoTenthsApartInBothDirections) {
   const double rho_in = calcMinPlaneDistanceFromOrigin(inner), rho_out = calcMinPlaneDistanceFromOrigin(outer);
   const double low = rho_out - 1.0, high = 1.2 - rho_in;
   ASSERT_LT(high - low, 8e-4);
-  const HausdorffReport report = calcHausdorffDistance(inner, outer);
+  // Spacing of about half an edge (4 samples per face) keeps the test quick; the bounds above
+  // hold for every sample, whatever the spacing.
+  SurfaceSamplingOptions options;
+  options.target_spacing = 0.02;
+  const HausdorffReport report = calcHausdorffDistance(inner, outer, options);
   expectAllWithin(report.a_to_b, low, high);
   expectAllWithin(report.b_to_a, low, high);
   for (const double value : {report.a_to_b.min, report.a_to_b.max, report.a_to_b.mean, report.b_to_a.min,
