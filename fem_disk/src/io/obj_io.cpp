@@ -28,8 +28,22 @@ bool isIgnoredKeyword(std::string_view keyword) {
 // The vertex index of one face reference ("a", "a/b", "a//c", "a/b/c"), 0-based.
 long long parseFaceVertex(std::string_view reference, long long vertices_so_far,
                           const std::string& where) {
-  const std::string_view index_text = reference.substr(0, reference.find('/'));
+  const std::size_t slash = reference.find('/');
+  const std::string_view index_text = reference.substr(0, slash);
   const long long index = parseInteger(index_text, where, "face vertex index");
+  if (slash != std::string_view::npos) {
+    // The texture and normal indices are ignored, but they must still be indices (or empty).
+    std::string_view rest = reference.substr(slash + 1);
+    for (int part = 0; part < 2 && !rest.empty(); ++part) {
+      const std::size_t next = rest.find('/');
+      const std::string_view other = rest.substr(0, next);
+      if (!other.empty()) parseInteger(other, where, "face texture/normal index");
+      rest = next == std::string_view::npos ? std::string_view() : rest.substr(next + 1);
+    }
+    JAWSIM_THROW_UNLESS(rest.empty(), where,
+                        "face reference '" + std::string(reference) + "' has more than 3 parts",
+                        "write a, a/b, a//c or a/b/c");
+  }
   if (index == 0) {
     throw InputError(where, "face vertex index 0 is invalid (OBJ indices are 1-based)",
                      "number the vertices from 1, or use negative (relative) indices");
