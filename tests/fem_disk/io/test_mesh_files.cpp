@@ -5,6 +5,7 @@
 
 #include "fem_disk/io/mesh_test_support.h"
 #include "jawsim/fem_disk/mesh/box_mesh.h"
+#include "jawsim/fem_disk/mesh/mesh_checks.h"
 
 namespace jawsim::fem {
 namespace {
@@ -36,6 +37,17 @@ TEST(MeshFiles, SurfaceRoundTripsThroughObjAndStl) {
   }
   writeSurfaceMesh(cube, dir.file("c.vtu"));
   EXPECT_TRUE(std::filesystem::exists(dir.file("c.vtu")));
+}
+
+TEST(MeshFiles, InvertedTetInAFileIsNamedWithTheFileAndIndex) {
+  ScratchDirectory dir;
+  const std::string path = dir.file("inverted.inp");
+  test::writeFile(path,
+                  "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 0, 1, 0\n4, 0, 0, 1\n5, 1, 1, 1\n"
+                  "*ELEMENT, TYPE=C3D4\n1, 1, 2, 3, 4\n2, 2, 3, 5, 4\n");
+  const TetMesh mesh = readTetMesh(path);  // readers take tets as written ...
+  expectInputError([&] { requireValidTets(mesh, path); },  // ... the check names them
+                   {path + ": tet 1", "nodes 1, 2, 4, 3", "inverted"});
 }
 
 TEST(MeshFiles, UnknownExtensionsAreRefusedListingTheSupportedOnes) {

@@ -68,8 +68,9 @@ TEST_F(TetgenMesher, IcosphereGivesAValidMeshWithTheSurfacePreservedExactly) {
 TEST_F(TetgenMesher, DefaultOptionsAndNoRefinement) {
   const TriMesh sphere = makeIcosphere(1.0, 2);
   TetgenRun run;
-  const TetMesh quality = meshWithTetgen(sphere, options(), "sphere", &run);
-  EXPECT_NE(run.command_line.find(" -pq2YzFQ "), std::string::npos) << run.command_line;
+  const TetMesh quality = meshWithTetgen(sphere, TetgenOptions{}, "sphere", &run);
+  EXPECT_EQ(run.command_line.rfind(executable_ + " -pq2YzFQ ", 0), 0u)
+      << "an empty executable must run the tetgen found at configure time: " << run.command_line;
   TetgenOptions plain = options();
   plain.min_radius_edge_ratio = 0;
   plain.preserve_surface = false;
