@@ -104,13 +104,13 @@ TetMesh readAbaqusInp(const std::string& path) {
         block = Block::kNode;
       } else if (keyword.keyword == "ELEMENT") {
         const std::string* type = keyword.parameter("TYPE");
-        JAWSIM_THROW_UNLESS(type != nullptr, where, "*ELEMENT without TYPE=",
-                            "write '*ELEMENT, TYPE=C3D4'");
+        JAWSIM_THROW_UNLESS(type != nullptr, where,
+                            "*ELEMENT without TYPE=", "write '*ELEMENT, TYPE=C3D4'");
         const std::string upper_type = toUpper(*type);
-        JAWSIM_THROW_UNLESS(upper_type == "C3D4" || upper_type == "C3D4H", where,
-                            "element type " + *type +
-                                " is not supported (only linear tetrahedra C3D4)",
-                            "export the mesh with linear tetrahedra (C3D4) only");
+        JAWSIM_THROW_UNLESS(
+            upper_type == "C3D4" || upper_type == "C3D4H", where,
+            "element type " + *type + " is not supported (only linear tetrahedra C3D4)",
+            "export the mesh with linear tetrahedra (C3D4) only");
         block = Block::kTetElement;
       } else if (keyword.keyword == "INCLUDE") {
         throw InputError(where, "*INCLUDE is not supported",
@@ -124,10 +124,10 @@ TetMesh readAbaqusInp(const std::string& path) {
     const std::string where = cursor.where();
     if (block == Block::kNode) {
       const std::vector<std::string_view> fields = io_detail::splitFields(trimmed, ',');
-      JAWSIM_THROW_UNLESS(fields.size() >= 4 && !fields[3].empty(), where,
-                          "node line has " + std::to_string(fields.size()) +
-                              " fields, expected 'id, x, y, z'",
-                          "give every node 3 coordinates");
+      JAWSIM_THROW_UNLESS(
+          fields.size() >= 4 && !fields[3].empty(), where,
+          "node line has " + std::to_string(fields.size()) + " fields, expected 'id, x, y, z'",
+          "give every node 3 coordinates");
       const long long id = parseInteger(fields[0], where, "node id");
       const bool inserted =
           node_index_of_id.emplace(id, static_cast<int>(coordinates.size() / 3)).second;
@@ -178,8 +178,8 @@ TetMesh readAbaqusInp(const std::string& path) {
                       "export the mesh's tetrahedra under '*ELEMENT, TYPE=C3D4'");
 
   TetMesh mesh;
-  mesh.nodes = Eigen::Map<const Eigen::Matrix3Xd>(coordinates.data(), 3,
-                                                  static_cast<Eigen::Index>(coordinates.size() / 3));
+  mesh.nodes = Eigen::Map<const Eigen::Matrix3Xd>(
+      coordinates.data(), 3, static_cast<Eigen::Index>(coordinates.size() / 3));
   mesh.tets.resize(kNodesPerTet, static_cast<Eigen::Index>(tets.size()));
   for (std::size_t e = 0; e < tets.size(); ++e) {
     for (int corner = 0; corner < kNodesPerTet; ++corner) {
@@ -204,8 +204,8 @@ void writeAbaqusInp(const TetMesh& mesh, const std::string& path) {
       << " C3D4 elements\n*NODE\n"
       << std::setprecision(17);
   for (int k = 0; k < mesh.numNodes(); ++k) {
-    out << k + 1 << ", " << mesh.nodes(0, k) << ", " << mesh.nodes(1, k) << ", "
-        << mesh.nodes(2, k) << '\n';
+    out << k + 1 << ", " << mesh.nodes(0, k) << ", " << mesh.nodes(1, k) << ", " << mesh.nodes(2, k)
+        << '\n';
   }
   out << "*ELEMENT, TYPE=C3D4, ELSET=EALL\n";
   for (int e = 0; e < mesh.numTets(); ++e) {

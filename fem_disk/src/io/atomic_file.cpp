@@ -26,10 +26,10 @@ void AtomicFileWriter::commit() {
   const std::string fix =
       "check that the directory exists, is writable and that the disk is not full";
   if (open_errno_ != 0) {
-    throw InputError(path_,
-                     "cannot create the file (temporary " + temp_path_ +
-                         "): " + std::strerror(open_errno_),
-                     fix);
+    throw InputError(
+        path_,
+        "cannot create the file (temporary " + temp_path_ + "): " + std::strerror(open_errno_),
+        fix);
   }
   out_.flush();
   const bool write_ok = static_cast<bool>(out_);
@@ -41,10 +41,9 @@ void AtomicFileWriter::commit() {
   if (std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
     const int rename_errno = errno;
     std::remove(temp_path_.c_str());
-    throw InputError(path_,
-                     "cannot rename " + temp_path_ + " to the target: " +
-                         std::strerror(rename_errno),
-                     "check that the target is not a directory and that its directory is writable");
+    throw InputError(
+        path_, "cannot rename " + temp_path_ + " to the target: " + std::strerror(rename_errno),
+        "check that the target is not a directory and that its directory is writable");
   }
   committed_ = true;
 }

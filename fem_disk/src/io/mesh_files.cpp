@@ -20,7 +20,9 @@ std::string extensionOf(const std::string& path) {
   return io_detail::toLower(std::string_view(path).substr(dot));
 }
 
-std::string withoutExtension(const std::string& path) { return path.substr(0, path.find_last_of('.')); }
+std::string withoutExtension(const std::string& path) {
+  return path.substr(0, path.find_last_of('.'));
+}
 
 [[noreturn]] void throwUnknownExtension(const std::string& path, const std::string& kind,
                                         const std::string& supported) {

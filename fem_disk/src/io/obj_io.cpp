@@ -17,8 +17,8 @@ using io_detail::parseReal;
 namespace {
 
 bool isIgnoredKeyword(std::string_view keyword) {
-  static constexpr std::string_view kIgnored[] = {"vn", "vt", "vp", "g", "o", "s", "usemtl",
-                                                  "mtllib"};
+  static constexpr std::string_view kIgnored[] = {"vn", "vt", "vp",     "g",
+                                                  "o",  "s",  "usemtl", "mtllib"};
   for (std::string_view ignored : kIgnored) {
     if (keyword == ignored) return true;
   }
@@ -84,18 +84,20 @@ TriMesh readObj(const std::string& path) {
     const std::string_view keyword = tokens[0];
     if (keyword == "v") {
       if (tokens.size() < 4) {
-        throw InputError(where, "vertex line has " + std::to_string(tokens.size() - 1) +
-                                    " coordinates, expected 3",
-                         "write 'v x y z'");
+        throw InputError(
+            where,
+            "vertex line has " + std::to_string(tokens.size() - 1) + " coordinates, expected 3",
+            "write 'v x y z'");
       }
       for (int axis = 0; axis < 3; ++axis) {
         coordinates.push_back(parseReal(tokens[1 + axis], where, "vertex coordinate"));
       }
     } else if (keyword == "f") {
       if (tokens.size() < 4) {
-        throw InputError(where, "face has " + std::to_string(tokens.size() - 1) +
-                                    " vertices, a face needs at least 3",
-                         "remove the line or complete the face");
+        throw InputError(
+            where,
+            "face has " + std::to_string(tokens.size() - 1) + " vertices, a face needs at least 3",
+            "remove the line or complete the face");
       }
       const long long vertices_so_far = static_cast<long long>(coordinates.size() / 3);
       std::vector<long long> polygon;

@@ -51,7 +51,8 @@ std::vector<PvdFrame> readPvd(const std::string& path) {
     JAWSIM_THROW_UNLESS(file != nullptr && !file->empty(), where, "DataSet without a file",
                         "give every DataSet its file attribute");
     const std::string* timestep = data_set->attribute("timestep");
-    const double time = timestep != nullptr ? io_detail::parseReal(*timestep, where, "timestep") : 0.0;
+    const double time =
+        timestep != nullptr ? io_detail::parseReal(*timestep, where, "timestep") : 0.0;
     frames.push_back({time, *file});
   }
   return frames;

@@ -1,5 +1,6 @@
 #include "jawsim/fem_disk/io/stl_io.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -7,8 +8,6 @@
 #include <string_view>
 #include <unordered_map>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/io/atomic_file.h"
@@ -23,7 +22,8 @@ constexpr std::size_t kBinaryTriangleBytes = 50;  // normal, 3 corners (12 float
 
 std::uint32_t readLittleEndianUint32(const unsigned char* bytes) {
   return static_cast<std::uint32_t>(bytes[0]) | (static_cast<std::uint32_t>(bytes[1]) << 8) |
-         (static_cast<std::uint32_t>(bytes[2]) << 16) | (static_cast<std::uint32_t>(bytes[3]) << 24);
+         (static_cast<std::uint32_t>(bytes[2]) << 16) |
+         (static_cast<std::uint32_t>(bytes[3]) << 24);
 }
 
 float readLittleEndianFloat(const unsigned char* bytes) {
@@ -145,9 +145,9 @@ TriMesh readAsciiStl(const std::string& path, const std::string& text) {
     } else if (keyword == "facet" || keyword == "endfacet" || keyword == "endsolid" ||
                keyword == "solid") {
       if (in_loop) {
-        throw InputError(cursor.where(), "'" + std::string(tokens[0]) +
-                                             "' inside the loop begun at line " +
-                                             std::to_string(loop_line),
+        throw InputError(cursor.where(),
+                         "'" + std::string(tokens[0]) + "' inside the loop begun at line " +
+                             std::to_string(loop_line),
                          "close each 'outer loop' with 'endloop'");
       }
     } else if (keyword == "outer") {
@@ -163,9 +163,10 @@ TriMesh readAsciiStl(const std::string& path, const std::string& text) {
                          "put the 3 vertices of each facet inside 'outer loop' … 'endloop'");
       }
       if (tokens.size() != 4) {
-        throw InputError(cursor.where(), "vertex line has " + std::to_string(tokens.size() - 1) +
-                                             " coordinates, expected 3",
-                         "write 'vertex x y z'");
+        throw InputError(
+            cursor.where(),
+            "vertex line has " + std::to_string(tokens.size() - 1) + " coordinates, expected 3",
+            "write 'vertex x y z'");
       }
       if (++loop_vertices > 3) {
         throw InputError(cursor.where(), "facet loop has more than 3 vertices",
@@ -178,11 +179,11 @@ TriMesh readAsciiStl(const std::string& path, const std::string& text) {
       corner_vertices.push_back(welder.add(position));
     } else if (keyword == "endloop") {
       if (!in_loop || loop_vertices != 3) {
-        throw InputError(cursor.where(),
-                         in_loop ? "facet loop has " + std::to_string(loop_vertices) +
-                                       " vertices, expected 3"
-                                 : std::string("'endloop' without 'outer loop'"),
-                         "STL facets are triangles with 3 vertices");
+        throw InputError(
+            cursor.where(),
+            in_loop ? "facet loop has " + std::to_string(loop_vertices) + " vertices, expected 3"
+                    : std::string("'endloop' without 'outer loop'"),
+            "STL facets are triangles with 3 vertices");
       }
       in_loop = false;
     } else {
@@ -205,7 +206,8 @@ TriMesh readAsciiStl(const std::string& path, const std::string& text) {
 
 TriMesh readStl(const std::string& path) {
   const std::string bytes = io_detail::readWholeFile(path);
-  std::string size_problem = "its size, " + std::to_string(bytes.size()) + " bytes, is not 84 + 50·n";
+  std::string size_problem =
+      "its size, " + std::to_string(bytes.size()) + " bytes, is not 84 + 50·n";
   if (bytes.size() >= kBinaryHeaderBytes) {
     const std::uint32_t count =
         readLittleEndianUint32(reinterpret_cast<const unsigned char*>(bytes.data()) + 80);
@@ -219,10 +221,13 @@ TriMesh readStl(const std::string& path) {
   const bool looks_like_text = bytes.find('\0') == std::string::npos;
   const std::string_view leading = io_detail::trim(std::string_view(bytes).substr(0, 512));
   if (!looks_like_text || io_detail::toLower(leading.substr(0, 5)) != "solid") {
-    throw InputError(path,
-                     "not a readable STL file: " + std::string(looks_like_text ? "it does not start with 'solid' (ASCII STL) and " : "it holds binary data, but ") +
-                         size_problem + " (binary STL); the file is truncated or not STL",
-                     "re-export the mesh as STL");
+    throw InputError(
+        path,
+        "not a readable STL file: " +
+            std::string(looks_like_text ? "it does not start with 'solid' (ASCII STL) and "
+                                        : "it holds binary data, but ") +
+            size_problem + " (binary STL); the file is truncated or not STL",
+        "re-export the mesh as STL");
   }
   return readAsciiStl(path, bytes);
 }
@@ -248,8 +253,8 @@ void writeStl(const TriMesh& mesh, const std::string& path, StlEncoding encoding
       for (int axis = 0; axis < 3; ++axis) writeLittleEndianFloat(out, static_cast<float>(n[axis]));
       for (int corner = 0; corner < 3; ++corner) {
         for (int axis = 0; axis < 3; ++axis) {
-          writeLittleEndianFloat(out,
-                                 static_cast<float>(mesh.vertices(axis, mesh.triangles(corner, t))));
+          writeLittleEndianFloat(
+              out, static_cast<float>(mesh.vertices(axis, mesh.triangles(corner, t))));
         }
       }
       out.write("\0\0", 2);  // attribute byte count

@@ -29,14 +29,14 @@ bool nextDataLine(LineCursor& cursor, std::vector<std::string_view>& tokens) {
 void requireTokens(const std::vector<std::string_view>& tokens, std::size_t minimum,
                    const LineCursor& cursor, const std::string& expected) {
   if (tokens.size() < minimum) {
-    throw InputError(cursor.where(), "line has " + std::to_string(tokens.size()) +
-                                         " fields, expected " + expected,
+    throw InputError(cursor.where(),
+                     "line has " + std::to_string(tokens.size()) + " fields, expected " + expected,
                      "correct or re-export the file");
   }
 }
 
-[[noreturn]] void throwTruncated(const LineCursor& cursor, const std::string& what, long long expected,
-                                 long long found) {
+[[noreturn]] void throwTruncated(const LineCursor& cursor, const std::string& what,
+                                 long long expected, long long found) {
   throw InputError(cursor.path() + ":" + std::to_string(cursor.lineNumber()),
                    "the header declares " + std::to_string(expected) + " " + what +
                        ", but the file ends after " + std::to_string(found) + " (truncated?)",
@@ -48,10 +48,10 @@ void requireTokens(const std::vector<std::string_view>& tokens, std::size_t mini
 void requireIndex(long long index, long long k, long long& first_index, const LineCursor& cursor,
                   const std::string& what) {
   if (k == 0) {
-    JAWSIM_THROW_UNLESS(index == 0 || index == 1, cursor.where(),
-                        "the first " + what + " index is " + std::to_string(index) +
-                            ", expected 0 or 1",
-                        "number the entries from 0 or from 1");
+    JAWSIM_THROW_UNLESS(
+        index == 0 || index == 1, cursor.where(),
+        "the first " + what + " index is " + std::to_string(index) + ", expected 0 or 1",
+        "number the entries from 0 or from 1");
     first_index = index;
   }
   if (index != first_index + k) {
@@ -65,10 +65,10 @@ void requireIndex(long long index, long long k, long long& first_index, const Li
 void requireNoMoreData(LineCursor& cursor, const std::string& what, long long declared) {
   std::vector<std::string_view> tokens;
   if (nextDataLine(cursor, tokens)) {
-    throw InputError(cursor.where(),
-                     "more " + what + " than the " + std::to_string(declared) +
-                         " the header declares",
-                     "correct the count in the first line or remove the extra lines");
+    throw InputError(
+        cursor.where(),
+        "more " + what + " than the " + std::to_string(declared) + " the header declares",
+        "correct the count in the first line or remove the extra lines");
   }
 }
 
@@ -87,11 +87,14 @@ TetMesh readTetgen(const std::string& base_path) {
     }
     requireTokens(tokens, 1, cursor, "'<#points> 3 <#attributes> <#markers>'");
     const long long count = parseInteger(tokens[0], cursor.where(), "point count");
-    const long long dimension = tokens.size() > 1 ? parseInteger(tokens[1], cursor.where(), "dimension") : 3;
-    const long long attributes = tokens.size() > 2 ? parseInteger(tokens[2], cursor.where(), "attribute count") : 0;
+    const long long dimension =
+        tokens.size() > 1 ? parseInteger(tokens[1], cursor.where(), "dimension") : 3;
+    const long long attributes =
+        tokens.size() > 2 ? parseInteger(tokens[2], cursor.where(), "attribute count") : 0;
     JAWSIM_THROW_UNLESS(count > 0, cursor.where(),
-                        "point count " + std::to_string(count) + " (a .node file of a tet mesh "
-                        "needs its points; 0 means they are in a .poly/.smesh file)",
+                        "point count " + std::to_string(count) +
+                            " (a .node file of a tet mesh "
+                            "needs its points; 0 means they are in a .poly/.smesh file)",
                         "use the .node file TetGen wrote for the tet mesh");
     JAWSIM_THROW_UNLESS(dimension == 3, cursor.where(),
                         "dimension " + std::to_string(dimension) + ", expected 3",
@@ -124,8 +127,9 @@ TetMesh readTetgen(const std::string& base_path) {
     JAWSIM_THROW_UNLESS(count > 0, cursor.where(), "tet count " + std::to_string(count),
                         "the mesh needs at least one tet");
     JAWSIM_THROW_UNLESS(nodes_per_tet == 4, cursor.where(),
-                        std::to_string(nodes_per_tet) + " nodes per tet; only linear 4-node tets "
-                        "are supported",
+                        std::to_string(nodes_per_tet) +
+                            " nodes per tet; only linear 4-node tets "
+                            "are supported",
                         "mesh without TetGen's -o2 switch");
     mesh.tets.resize(4, count);
     const long long num_nodes = mesh.numNodes();
@@ -133,8 +137,8 @@ TetMesh readTetgen(const std::string& base_path) {
     for (long long e = 0; e < count; ++e) {
       if (!nextDataLine(cursor, tokens)) throwTruncated(cursor, "tets", count, e);
       requireTokens(tokens, 5, cursor, "'<index> n1 n2 n3 n4'");
-      requireIndex(parseInteger(tokens[0], cursor.where(), "tet index"), e, first_tet_index,
-                 cursor, "tet");
+      requireIndex(parseInteger(tokens[0], cursor.where(), "tet index"), e, first_tet_index, cursor,
+                   "tet");
       for (int corner = 0; corner < 4; ++corner) {
         const long long node = parseInteger(tokens[1 + corner], cursor.where(), "node index");
         if (node < first_index || node >= first_index + num_nodes) {
@@ -171,8 +175,8 @@ TriMesh readTetgenFace(const std::string& face_path, int first_index) {
   for (long long f = 0; f < count; ++f) {
     if (!nextDataLine(cursor, tokens)) throwTruncated(cursor, "faces", count, f);
     requireTokens(tokens, 4, cursor, "'<index> a b c [marker]'");
-    requireIndex(parseInteger(tokens[0], cursor.where(), "face index"), f, first_face_index,
-                 cursor, "face");
+    requireIndex(parseInteger(tokens[0], cursor.where(), "face index"), f, first_face_index, cursor,
+                 "face");
     for (int corner = 0; corner < 3; ++corner) {
       const long long node = parseInteger(tokens[1 + corner], cursor.where(), "node index");
       JAWSIM_THROW_UNLESS(node >= first_index, cursor.where(),

@@ -70,8 +70,8 @@ void writeFieldSection(std::ostream& out, const char* tag, const std::vector<Fie
 
 template <int kCorners>
 void writeUnstructuredGrid(const std::string& path, const Eigen::Matrix3Xd& points,
-                           const Eigen::Matrix<int, kCorners, Eigen::Dynamic>& cells,
-                           int cell_type, const VtuFields& fields) {
+                           const Eigen::Matrix<int, kCorners, Eigen::Dynamic>& cells, int cell_type,
+                           const VtuFields& fields) {
   const long long num_points = points.cols();
   const long long num_cells = cells.cols();
   requireValidFields(path, fields.point_data, num_points, "point data");
@@ -124,6 +124,13 @@ void writeUnstructuredGrid(const std::string& path, const Eigen::Matrix3Xd& poin
 
 // ---------------------------------------------------------------- reading
 
+// A value read from an index array, as it would appear in the file.
+std::string formatNumber(double value) {
+  std::ostringstream text;
+  text << std::setprecision(17) << value;
+  return text.str();
+}
+
 // How inline binary data are laid out in this file.
 struct BinaryLayout {
   int header_bytes = 4;  // VTK's default header_type is UInt32
@@ -174,7 +181,8 @@ double readScalar(const unsigned char* bytes, const ScalarType& type, bool big_e
     return value;
   }
   if (type.is_signed && type.bytes < 8 && (raw >> (8 * type.bytes - 1)) != 0) {
-    return static_cast<double>(static_cast<std::int64_t>(raw | (~std::uint64_t{0} << (8 * type.bytes))));
+    return static_cast<double>(
+        static_cast<std::int64_t>(raw | (~std::uint64_t{0} << (8 * type.bytes))));
   }
   return type.is_signed ? static_cast<double>(static_cast<std::int64_t>(raw))
                         : static_cast<double>(raw);
@@ -204,17 +212,16 @@ std::vector<double> readDataArray(const std::string& path, const XmlElement& arr
     const std::string& text = array.text;
     std::size_t i = 0;
     while (true) {
-      while (i < text.size() && (text[i] == ' ' || text[i] == '\n' || text[i] == '\r' ||
-                                 text[i] == '\t')) {
+      while (i < text.size() &&
+             (text[i] == ' ' || text[i] == '\n' || text[i] == '\r' || text[i] == '\t')) {
         ++i;
       }
       if (i >= text.size()) break;
       double value = 0;
       const char* begin = text.data() + i + (text[i] == '+' ? 1 : 0);
       const auto [end, ec] = std::from_chars(begin, text.data() + text.size(), value);
-      if (ec != std::errc() ||
-          (end < text.data() + text.size() && *end != ' ' && *end != '\n' && *end != '\r' &&
-           *end != '\t')) {
+      if (ec != std::errc() || (end < text.data() + text.size() && *end != ' ' && *end != '\n' &&
+                                *end != '\r' && *end != '\t')) {
         std::size_t stop = i;
         while (stop < text.size() && text[stop] != ' ' && text[stop] != '\n') ++stop;
         throw InputError(where,
@@ -233,16 +240,17 @@ std::vector<double> readDataArray(const std::string& path, const XmlElement& arr
                         "the binary data are shorter than their " + std::to_string(header) +
                             "-byte size header (truncated?)",
                         kReexportFix);
-    const std::uint64_t data_bytes = readUnsigned(bytes.data(), layout.header_bytes, layout.big_endian);
+    const std::uint64_t data_bytes =
+        readUnsigned(bytes.data(), layout.header_bytes, layout.big_endian);
     JAWSIM_THROW_UNLESS(data_bytes <= bytes.size() - header, where,
                         "the size header announces " + std::to_string(data_bytes) +
                             " bytes, but only " + std::to_string(bytes.size() - header) +
                             " follow (truncated, compressed, or a wrong header_type?)",
                         kReexportFix);
-    JAWSIM_THROW_UNLESS(data_bytes % static_cast<std::uint64_t>(type.bytes) == 0, where,
-                        std::to_string(data_bytes) + " bytes is not a whole number of " +
-                            *type_name + " values",
-                        kReexportFix);
+    JAWSIM_THROW_UNLESS(
+        data_bytes % static_cast<std::uint64_t>(type.bytes) == 0, where,
+        std::to_string(data_bytes) + " bytes is not a whole number of " + *type_name + " values",
+        kReexportFix);
     values.resize(static_cast<std::size_t>(data_bytes) / static_cast<std::size_t>(type.bytes));
     for (std::size_t k = 0; k < values.size(); ++k) {
       values[k] = readScalar(bytes.data() + header + k * static_cast<std::size_t>(type.bytes), type,
@@ -274,7 +282,8 @@ int readComponents(const std::string& path, const XmlElement& array) {
   return static_cast<int>(components);
 }
 
-const XmlElement& requireChild(const std::string& path, const XmlElement& parent, const char* name) {
+const XmlElement& requireChild(const std::string& path, const XmlElement& parent,
+                               const char* name) {
   const XmlElement* child = parent.child(name);
   JAWSIM_THROW_UNLESS(child != nullptr, path + ":" + std::to_string(parent.line),
                       "<" + parent.name + "> has no <" + name + ">",
@@ -295,19 +304,32 @@ const XmlElement& requireNamedArray(const std::string& path, const XmlElement& c
 
 const char* vtkCellTypeName(int type) {
   switch (type) {
-    case 1: return "vertex";
-    case 3: return "line";
-    case 5: return "triangle";
-    case 7: return "polygon";
-    case 9: return "quad";
-    case 10: return "tetra";
-    case 12: return "hexahedron";
-    case 13: return "wedge";
-    case 14: return "pyramid";
-    case 22: return "quadratic triangle";
-    case 24: return "quadratic tetra";
-    case 25: return "quadratic hexahedron";
-    default: return "unknown";
+    case 1:
+      return "vertex";
+    case 3:
+      return "line";
+    case 5:
+      return "triangle";
+    case 7:
+      return "polygon";
+    case 9:
+      return "quad";
+    case 10:
+      return "tetra";
+    case 12:
+      return "hexahedron";
+    case 13:
+      return "wedge";
+    case 14:
+      return "pyramid";
+    case 22:
+      return "quadratic triangle";
+    case 24:
+      return "quadratic tetra";
+    case 25:
+      return "quadratic hexahedron";
+    default:
+      return "unknown";
   }
 }
 
@@ -360,10 +382,10 @@ TetMesh readVtu(const std::string& path, VtuFields* fields) {
                           ", not an UnstructuredGrid",
                       "convert the data set to an unstructured grid of tetrahedra");
   const std::string* compressor = root.attribute("compressor");
-  JAWSIM_THROW_UNLESS(compressor == nullptr || compressor->empty(), root_where,
-                      "compressed data (" + (compressor != nullptr ? *compressor : "") +
-                          ") are not supported",
-                      kReexportFix);
+  JAWSIM_THROW_UNLESS(
+      compressor == nullptr || compressor->empty(), root_where,
+      "compressed data (" + (compressor != nullptr ? *compressor : "") + ") are not supported",
+      kReexportFix);
   BinaryLayout layout;
   if (const std::string* header_type = root.attribute("header_type")) {
     JAWSIM_THROW_UNLESS(*header_type == "UInt32" || *header_type == "UInt64", root_where,
@@ -402,7 +424,8 @@ TetMesh readVtu(const std::string& path, VtuFields* fields) {
                         "re-export the file");
     mesh.nodes = Eigen::Map<const Eigen::Matrix3Xd>(coordinates.data(), 3, num_points);
     for (long long k = 0; k < num_points; ++k) {
-      JAWSIM_THROW_UNLESS(mesh.nodes.col(k).allFinite(), arrayLabel(path, array) + ": point " + std::to_string(k),
+      JAWSIM_THROW_UNLESS(mesh.nodes.col(k).allFinite(),
+                          arrayLabel(path, array) + ": point " + std::to_string(k),
                           "a coordinate is not finite", "repair the mesh");
     }
   }
@@ -436,7 +459,7 @@ TetMesh readVtu(const std::string& path, VtuFields* fields) {
     for (long long e = 0; e < num_cells; ++e) {
       JAWSIM_THROW_UNLESS(offsets[static_cast<std::size_t>(e)] == 4.0 * static_cast<double>(e + 1),
                           arrayLabel(path, offsets_array) + ": cell " + std::to_string(e),
-                          "offset " + std::to_string(offsets[static_cast<std::size_t>(e)]) +
+                          "offset " + formatNumber(offsets[static_cast<std::size_t>(e)]) +
                               " does not match 4 nodes per tetrahedron",
                           "re-export the file");
     }
@@ -453,7 +476,7 @@ TetMesh readVtu(const std::string& path, VtuFields* fields) {
         const double node = connectivity[static_cast<std::size_t>(4 * e + c)];
         if (!(node >= 0 && node < static_cast<double>(num_points)) || node != std::floor(node)) {
           throw InputError(arrayLabel(path, connectivity_array) + ": cell " + std::to_string(e),
-                           "node index " + std::to_string(node) + " is outside [0, " +
+                           "node index " + formatNumber(node) + " is outside [0, " +
                                std::to_string(num_points) + ")",
                            "re-export the file");
         }

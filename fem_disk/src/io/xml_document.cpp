@@ -31,7 +31,8 @@ std::vector<const XmlElement*> XmlElement::childrenNamed(std::string_view child_
 
 int lineOfOffset(std::string_view text, std::size_t offset) {
   const std::size_t end = std::min(offset, text.size());
-  return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
+  return 1 +
+         static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
 }
 
 std::string escapeXml(std::string_view text) {
@@ -39,12 +40,23 @@ std::string escapeXml(std::string_view text) {
   escaped.reserve(text.size());
   for (char c : text) {
     switch (c) {
-      case '&': escaped += "&amp;"; break;
-      case '<': escaped += "&lt;"; break;
-      case '>': escaped += "&gt;"; break;
-      case '"': escaped += "&quot;"; break;
-      case '\'': escaped += "&apos;"; break;
-      default: escaped.push_back(c);
+      case '&':
+        escaped += "&amp;";
+        break;
+      case '<':
+        escaped += "&lt;";
+        break;
+      case '>':
+        escaped += "&gt;";
+        break;
+      case '"':
+        escaped += "&quot;";
+        break;
+      case '\'':
+        escaped += "&apos;";
+        break;
+      default:
+        escaped.push_back(c);
     }
   }
   return escaped;
@@ -137,11 +149,16 @@ class XmlParser {
       const std::size_t semicolon = raw.find(';', amp);
       if (semicolon == std::string_view::npos) fail("'&' without ';'", "write &amp; for '&'");
       const std::string_view entity = raw.substr(amp + 1, semicolon - amp - 1);
-      if (entity == "amp") out.push_back('&');
-      else if (entity == "lt") out.push_back('<');
-      else if (entity == "gt") out.push_back('>');
-      else if (entity == "quot") out.push_back('"');
-      else if (entity == "apos") out.push_back('\'');
+      if (entity == "amp")
+        out.push_back('&');
+      else if (entity == "lt")
+        out.push_back('<');
+      else if (entity == "gt")
+        out.push_back('>');
+      else if (entity == "quot")
+        out.push_back('"');
+      else if (entity == "apos")
+        out.push_back('\'');
       else if (entity.size() > 1 && entity[0] == '#') {
         const bool hex = entity[1] == 'x';
         const std::string_view digits = entity.substr(hex ? 2 : 1);
@@ -168,8 +185,9 @@ class XmlParser {
     element.name = parseName();
     while (true) {
       skipSpace();
-      if (atEnd()) fail("the file ends inside the tag <" + element.name + "> (truncated?)",
-                        "re-export the complete file");
+      if (atEnd())
+        fail("the file ends inside the tag <" + element.name + "> (truncated?)",
+             "re-export the complete file");
       if (text_[pos_] == '/') {
         if (!startsWith("/>")) fail("expected '/>'", "check the tag <" + element.name + ">");
         pos_ += 2;
@@ -181,7 +199,8 @@ class XmlParser {
       }
       std::string key = parseName();
       skipSpace();
-      if (atEnd() || text_[pos_] != '=') fail("attribute " + key + " without '='", "write key=\"value\"");
+      if (atEnd() || text_[pos_] != '=')
+        fail("attribute " + key + " without '='", "write key=\"value\"");
       ++pos_;
       skipSpace();
       if (atEnd() || (text_[pos_] != '"' && text_[pos_] != '\'')) {

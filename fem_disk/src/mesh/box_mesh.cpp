@@ -11,9 +11,10 @@ TetMesh makeBoxTetMesh(const Eigen::Vector3d& lower, const Eigen::Vector3d& uppe
   std::ostringstream box;
   box << "lower (" << lower.transpose() << "), upper (" << upper.transpose() << "), divisions ("
       << divisions.transpose() << ")";
-  JAWSIM_THROW_UNLESS(lower.allFinite() && upper.allFinite() && (lower.array() < upper.array()).all(),
-                      "makeBoxTetMesh", "the box is empty or not finite: " + box.str(),
-                      "give lower < upper in every coordinate");
+  JAWSIM_THROW_UNLESS(
+      lower.allFinite() && upper.allFinite() && (lower.array() < upper.array()).all(),
+      "makeBoxTetMesh", "the box is empty or not finite: " + box.str(),
+      "give lower < upper in every coordinate");
   JAWSIM_THROW_UNLESS((divisions.array() >= 1).all(), "makeBoxTetMesh",
                       "every division must be at least 1: " + box.str(),
                       "give 1 or more hexahedra along each axis");

@@ -10,8 +10,8 @@ struct ChildProcessResult {
   int spawn_errno = 0;  ///< non-zero when the program could not be started (e.g. ENOENT)
   bool exited = false;  ///< true when it exited normally; then exit_code is valid
   int exit_code = 0;
-  int signal = 0;       ///< the signal that ended it, when !exited
-  std::string output;   ///< its stdout and stderr, interleaved
+  int signal = 0;      ///< the signal that ended it, when !exited
+  std::string output;  ///< its stdout and stderr, interleaved
 };
 
 /// Runs `arguments[0]` (searched on PATH when it has no '/') with `arguments`, stdin from

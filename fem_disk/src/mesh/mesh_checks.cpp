@@ -1,12 +1,11 @@
 #include "jawsim/fem_disk/mesh/mesh_checks.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numeric>
 #include <sstream>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "jawsim/fem_disk/core/error.h"
 
@@ -27,9 +26,9 @@ enum class EdgeDefect { kNone, kBoundary, kNonManifold, kInconsistent };
 
 // The edge uses grouped by edge, with each group's defect.
 struct EdgeTable {
-  std::vector<EdgeUse> uses;                     // sorted by (low, high)
+  std::vector<EdgeUse> uses;                                // sorted by (low, high)
   std::vector<std::pair<std::size_t, std::size_t>> groups;  // [begin, end) into uses
-  std::vector<EdgeDefect> defects;               // one per group
+  std::vector<EdgeDefect> defects;                          // one per group
 };
 
 void requireIndicesInRange(const TriMesh& surface) {
@@ -59,7 +58,9 @@ EdgeTable buildEdgeTable(const TriMesh& surface) {
     }
   }
   std::sort(table.uses.begin(), table.uses.end(), [](const EdgeUse& a, const EdgeUse& b) {
-    return a.low != b.low ? a.low < b.low : a.high != b.high ? a.high < b.high : a.triangle < b.triangle;
+    return a.low != b.low     ? a.low < b.low
+           : a.high != b.high ? a.high < b.high
+                              : a.triangle < b.triangle;
   });
   for (std::size_t begin = 0; begin < table.uses.size();) {
     std::size_t end = begin + 1;
@@ -68,9 +69,12 @@ EdgeTable buildEdgeTable(const TriMesh& surface) {
       ++end;
     }
     EdgeDefect defect = EdgeDefect::kNone;
-    if (end - begin == 1) defect = EdgeDefect::kBoundary;
-    else if (end - begin > 2) defect = EdgeDefect::kNonManifold;
-    else if (table.uses[begin].from == table.uses[begin + 1].from) defect = EdgeDefect::kInconsistent;
+    if (end - begin == 1)
+      defect = EdgeDefect::kBoundary;
+    else if (end - begin > 2)
+      defect = EdgeDefect::kNonManifold;
+    else if (table.uses[begin].from == table.uses[begin + 1].from)
+      defect = EdgeDefect::kInconsistent;
     table.groups.emplace_back(begin, end);
     table.defects.push_back(defect);
     begin = end;
@@ -169,10 +173,11 @@ void requireClosedManifold(const TriMesh& surface, const std::string& where) {
   if (report.isClosedManifold()) return;
 
   std::ostringstream problem;
-  problem << "the surface is not a closed, consistently oriented manifold (" << report.boundary_edges
-          << " boundary edges, " << report.nonmanifold_edges << " non-manifold edges, "
-          << report.inconsistently_oriented_edges << " inconsistently oriented edges, "
-          << report.degenerate_triangles << " degenerate triangles)";
+  problem << "the surface is not a closed, consistently oriented manifold ("
+          << report.boundary_edges << " boundary edges, " << report.nonmanifold_edges
+          << " non-manifold edges, " << report.inconsistently_oriented_edges
+          << " inconsistently oriented edges, " << report.degenerate_triangles
+          << " degenerate triangles)";
   std::string fix;
   // Name the first offending edge in (low, high) vertex order: deterministic and findable.
   const EdgeTable table = buildEdgeTable(surface);
@@ -187,17 +192,20 @@ void requireClosedManifold(const TriMesh& surface, const std::string& where) {
         break;
       case EdgeDefect::kNonManifold:
         problem << "non-manifold";
-        fix = "remove the extra triangles so that every edge joins exactly two (e.g. MeshLab: "
-              "Filters > Cleaning and Repairing > Repair non Manifold Edges)";
+        fix =
+            "remove the extra triangles so that every edge joins exactly two (e.g. MeshLab: "
+            "Filters > Cleaning and Repairing > Repair non Manifold Edges)";
         break;
       default:
         problem << "inconsistently oriented";
-        fix = "orient the triangles consistently (e.g. MeshLab: Filters > Normals > Re-Orient "
-              "all faces coherently)";
+        fix =
+            "orient the triangles consistently (e.g. MeshLab: Filters > Normals > Re-Orient "
+            "all faces coherently)";
     }
     problem << " edge: vertices " << table.uses[begin].low << "-" << table.uses[begin].high
             << ", used by " << end - begin << " triangle" << (end - begin > 1 ? "s" : "") << " (";
-    for (std::size_t k = begin; k < end; ++k) problem << (k > begin ? ", " : "") << table.uses[k].triangle;
+    for (std::size_t k = begin; k < end; ++k)
+      problem << (k > begin ? ", " : "") << table.uses[k].triangle;
     problem << ")";
     break;
   }
@@ -206,8 +214,9 @@ void requireClosedManifold(const TriMesh& surface, const std::string& where) {
       if (!isDegenerateTriangle(surface, t)) continue;
       problem << "; first degenerate triangle: " << t << " (vertices " << surface.triangles(0, t)
               << ", " << surface.triangles(1, t) << ", " << surface.triangles(2, t) << ")";
-      fix = "remove zero-area triangles and merge duplicate vertices (e.g. MeshLab: Filters > "
-            "Cleaning and Repairing)";
+      fix =
+          "remove zero-area triangles and merge duplicate vertices (e.g. MeshLab: Filters > "
+          "Cleaning and Repairing)";
       break;
     }
   }
@@ -216,7 +225,8 @@ void requireClosedManifold(const TriMesh& surface, const std::string& where) {
 
 double calcTetSignedVolume(const TetMesh& mesh, int tet) {
   JAWSIM_ASSERT(tet >= 0 && tet < mesh.numTets());
-  const int a = mesh.tets(0, tet), b = mesh.tets(1, tet), c = mesh.tets(2, tet), d = mesh.tets(3, tet);
+  const int a = mesh.tets(0, tet), b = mesh.tets(1, tet), c = mesh.tets(2, tet),
+            d = mesh.tets(3, tet);
   JAWSIM_ASSERT(std::min({a, b, c, d}) >= 0 && std::max({a, b, c, d}) < mesh.numNodes());
   const Eigen::Vector3d pa = mesh.nodes.col(a);
   return (mesh.nodes.col(b) - pa).dot((mesh.nodes.col(c) - pa).cross(mesh.nodes.col(d) - pa)) / 6.0;
@@ -235,7 +245,8 @@ double longestEdgeCubed(const TetMesh& mesh, int tet) {
   for (int i = 0; i < 4; ++i) {
     for (int j = i + 1; j < 4; ++j) {
       longest_squared = std::max(
-          longest_squared, (mesh.nodes.col(mesh.tets(i, tet)) - mesh.nodes.col(mesh.tets(j, tet))).squaredNorm());
+          longest_squared,
+          (mesh.nodes.col(mesh.tets(i, tet)) - mesh.nodes.col(mesh.tets(j, tet))).squaredNorm());
     }
   }
   return longest_squared * std::sqrt(longest_squared);
@@ -278,11 +289,13 @@ void requireValidTets(const TetMesh& mesh, const std::string& where) {
     }
   }
   if (inverted == 0 && degenerate == 0) return;
-  const std::string counts = std::to_string(inverted) + " inverted and " + std::to_string(degenerate) +
-                             " degenerate of " + std::to_string(mesh.numTets()) + " tets";
-  const int first = first_inverted >= 0 && (first_degenerate < 0 || first_inverted < first_degenerate)
-                        ? first_inverted
-                        : first_degenerate;
+  const std::string counts = std::to_string(inverted) + " inverted and " +
+                             std::to_string(degenerate) + " degenerate of " +
+                             std::to_string(mesh.numTets()) + " tets";
+  const int first =
+      first_inverted >= 0 && (first_degenerate < 0 || first_inverted < first_degenerate)
+          ? first_inverted
+          : first_degenerate;
   std::ostringstream problem;
   problem.precision(6);
   problem << "tet " << first << " (nodes " << nodeList(mesh, first) << ") is "
@@ -296,8 +309,9 @@ void requireValidTets(const TetMesh& mesh, const std::string& where) {
                 "two nodes (e.g. the last two) of every tet"
               : "swap two nodes of each inverted tet, or remesh";
   } else {
-    fix = "remesh the region (zero-volume tets cannot be used for FEM), e.g. with a quality bound "
-          "(TetGen -q)";
+    fix =
+        "remesh the region (zero-volume tets cannot be used for FEM), e.g. with a quality bound "
+        "(TetGen -q)";
   }
   throw InputError(where + ": tet " + std::to_string(first), problem.str(), fix);
 }

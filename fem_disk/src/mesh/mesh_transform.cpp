@@ -1,9 +1,8 @@
 #include "jawsim/fem_disk/mesh/mesh_transform.h"
 
+#include <Eigen/LU>
 #include <cmath>
 #include <sstream>
-
-#include <Eigen/LU>
 
 #include "jawsim/fem_disk/core/error.h"
 
@@ -25,11 +24,11 @@ void requireRotation(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
   JAWSIM_THROW_UNLESS(R.allFinite() && t.allFinite(), "transformInPlace",
                       "the rotation or the translation is not finite", "give finite values");
   const double orthogonality_error = (R.transpose() * R - Eigen::Matrix3d::Identity()).norm();
-  JAWSIM_THROW_UNLESS(orthogonality_error <= kRotationTolerance && R.determinant() > 0,
-                      "transformInPlace",
-                      "R is not a proper rotation (|RᵀR − I| = " + std::to_string(orthogonality_error) +
-                          ", det R = " + std::to_string(R.determinant()) + "):\n" + matrix.str(),
-                      "give an orthonormal matrix with determinant +1; scale with scaleInPlace");
+  JAWSIM_THROW_UNLESS(
+      orthogonality_error <= kRotationTolerance && R.determinant() > 0, "transformInPlace",
+      "R is not a proper rotation (|RᵀR − I| = " + std::to_string(orthogonality_error) +
+          ", det R = " + std::to_string(R.determinant()) + "):\n" + matrix.str(),
+      "give an orthonormal matrix with determinant +1; scale with scaleInPlace");
 }
 
 }  // namespace

@@ -59,12 +59,12 @@ ExtractedSurface extractSurface(const TetMesh& mesh) {
       std::sort(key.sorted, key.sorted + 3);
       const auto [it, inserted] = faces.try_emplace(key, FaceUse{4 * e + f, 0});
       if (++it->second.count > 2) {
-        throw InputError("tet mesh: face (" + std::to_string(key.sorted[0]) + ", " +
-                             std::to_string(key.sorted[1]) + ", " + std::to_string(key.sorted[2]) + ")",
-                         "the face is shared by 3 or more tets (tets " +
-                             std::to_string(it->second.first_use / 4) + ", " + std::to_string(e) +
-                             ", ...)",
-                         "give a conforming mesh in which each face joins at most two tets");
+        throw InputError(
+            "tet mesh: face (" + std::to_string(key.sorted[0]) + ", " +
+                std::to_string(key.sorted[1]) + ", " + std::to_string(key.sorted[2]) + ")",
+            "the face is shared by 3 or more tets (tets " +
+                std::to_string(it->second.first_use / 4) + ", " + std::to_string(e) + ", ...)",
+            "give a conforming mesh in which each face joins at most two tets");
       }
       static_cast<void>(inserted);
     }
@@ -79,7 +79,8 @@ ExtractedSurface extractSurface(const TetMesh& mesh) {
   ExtractedSurface result;
   std::vector<int> surface_index_of_node(static_cast<std::size_t>(num_nodes), -1);
   for (int use : boundary_uses) {
-    for (int k = 0; k < 3; ++k) surface_index_of_node[mesh.tets(kOutwardFaces[use % 4][k], use / 4)] = 0;
+    for (int k = 0; k < 3; ++k)
+      surface_index_of_node[mesh.tets(kOutwardFaces[use % 4][k], use / 4)] = 0;
   }
   for (int node = 0; node < num_nodes; ++node) {
     if (surface_index_of_node[node] < 0) continue;
@@ -88,7 +89,8 @@ ExtractedSurface extractSurface(const TetMesh& mesh) {
   }
   result.surface.vertices.resize(3, static_cast<Eigen::Index>(result.surface_to_node.size()));
   for (std::size_t k = 0; k < result.surface_to_node.size(); ++k) {
-    result.surface.vertices.col(static_cast<Eigen::Index>(k)) = mesh.nodes.col(result.surface_to_node[k]);
+    result.surface.vertices.col(static_cast<Eigen::Index>(k)) =
+        mesh.nodes.col(result.surface_to_node[k]);
   }
   result.surface.triangles.resize(3, static_cast<Eigen::Index>(boundary_uses.size()));
   for (std::size_t t = 0; t < boundary_uses.size(); ++t) {

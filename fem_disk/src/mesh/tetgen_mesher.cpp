@@ -36,9 +36,9 @@ class TemporaryDirectory {
     const fs::path base = fs::temp_directory_path(error);
     std::string pattern = (error ? fs::path("/tmp") : base) / "jawsim-tetgen-XXXXXX";
     if (::mkdtemp(pattern.data()) == nullptr) {
-      throw InputError(where, "cannot create a temporary directory " + pattern + ": " +
-                                  std::strerror(errno),
-                       "set TMPDIR to a writable directory");
+      throw InputError(
+          where, "cannot create a temporary directory " + pattern + ": " + std::strerror(errno),
+          "set TMPDIR to a writable directory");
     }
     path_ = pattern;
   }
@@ -71,7 +71,8 @@ std::string formatSwitchNumber(double value) {
 
 std::string tetgenSwitches(const TetgenOptions& options) {
   std::string switches = "-p";
-  if (options.min_radius_edge_ratio > 0) switches += "q" + formatSwitchNumber(options.min_radius_edge_ratio);
+  if (options.min_radius_edge_ratio > 0)
+    switches += "q" + formatSwitchNumber(options.min_radius_edge_ratio);
   if (options.max_volume > 0) switches += "a" + formatSwitchNumber(options.max_volume);
   if (options.preserve_surface) switches += "Y";
   return switches + "zFQ";
@@ -90,15 +91,16 @@ std::string tail(const std::string& text) {
 }
 
 void requireValidOptions(const TetgenOptions& options, const std::string& where) {
-  JAWSIM_THROW_UNLESS(std::isfinite(options.max_volume), where + ": max_volume",
-                      "is not finite", "give a volume bound > 0, or ≤ 0 for none");
-  JAWSIM_THROW_UNLESS(std::isfinite(options.min_radius_edge_ratio) &&
-                          (options.min_radius_edge_ratio <= 0 || options.min_radius_edge_ratio >= 1.0),
-                      where + ": min_radius_edge_ratio",
-                      "is " + std::to_string(options.min_radius_edge_ratio) +
-                          "; TetGen may not terminate for a radius-edge bound below 1",
-                      "give a ratio ≥ 1 (TetGen's default 2.0; 1.2–1.5 for fine meshes), or ≤ 0 for "
-                      "no quality refinement");
+  JAWSIM_THROW_UNLESS(std::isfinite(options.max_volume), where + ": max_volume", "is not finite",
+                      "give a volume bound > 0, or ≤ 0 for none");
+  JAWSIM_THROW_UNLESS(
+      std::isfinite(options.min_radius_edge_ratio) &&
+          (options.min_radius_edge_ratio <= 0 || options.min_radius_edge_ratio >= 1.0),
+      where + ": min_radius_edge_ratio",
+      "is " + std::to_string(options.min_radius_edge_ratio) +
+          "; TetGen may not terminate for a radius-edge bound below 1",
+      "give a ratio ≥ 1 (TetGen's default 2.0; 1.2–1.5 for fine meshes), or ≤ 0 for "
+      "no quality refinement");
 }
 
 void requireAllVerticesUsed(const TriMesh& surface, const std::string& where) {
@@ -118,7 +120,9 @@ void requireAllVerticesUsed(const TriMesh& surface, const std::string& where) {
 void writeSmesh(const TriMesh& surface, const std::string& path) {
   AtomicFileWriter writer(path);
   std::ostream& out = writer.stream();
-  out << "# part 1: points (0-based)\n" << surface.numVertices() << " 3 0 0\n" << std::setprecision(17);
+  out << "# part 1: points (0-based)\n"
+      << surface.numVertices() << " 3 0 0\n"
+      << std::setprecision(17);
   for (int v = 0; v < surface.numVertices(); ++v) {
     out << v << ' ' << surface.vertices(0, v) << ' ' << surface.vertices(1, v) << ' '
         << surface.vertices(2, v) << '\n';
@@ -146,9 +150,11 @@ TetMesh meshWithTetgen(const TriMesh& surface, const TetgenOptions& options,
   const std::string input = (directory.path() / "surface.smesh").string();
   writeSmesh(surface, input);
 
-  const std::vector<std::string> arguments = {resolveExecutable(options), tetgenSwitches(options), input};
+  const std::vector<std::string> arguments = {resolveExecutable(options), tetgenSwitches(options),
+                                              input};
   std::string command_line;
-  for (const std::string& argument : arguments) command_line += (command_line.empty() ? "" : " ") + argument;
+  for (const std::string& argument : arguments)
+    command_line += (command_line.empty() ? "" : " ") + argument;
   const mesh_detail::ChildProcessResult result =
       mesh_detail::runChildProcess(arguments, (directory.path() / "tetgen.log").string());
   const std::string output_tail = tail(result.output);
@@ -164,14 +170,18 @@ TetMesh meshWithTetgen(const TriMesh& surface, const TetgenOptions& options,
                      "to its path");
   }
   const std::string base = (directory.path() / "surface.1").string();
-  if (!result.exited || result.exit_code != 0 || !fs::exists(base + ".node") || !fs::exists(base + ".ele")) {
+  if (!result.exited || result.exit_code != 0 || !fs::exists(base + ".node") ||
+      !fs::exists(base + ".ele")) {
     std::string how = !result.exited ? "was killed by signal " + std::to_string(result.signal) +
                                            (result.signal == 6 ? " (aborted)" : "")
-                      : result.exit_code != 0 ? "exited with status " + std::to_string(result.exit_code)
-                                              : "wrote no .node/.ele result";
-    throw InputError(where, "TetGen failed: '" + command_line + "' " + how + "; its output ends:\n" + output_tail,
-                     "check the surface for self-intersections (run 'tetgen -d' on it), or relax the "
-                     "options (preserve_surface = false, a larger radius-edge ratio)");
+                      : result.exit_code != 0
+                          ? "exited with status " + std::to_string(result.exit_code)
+                          : "wrote no .node/.ele result";
+    throw InputError(
+        where,
+        "TetGen failed: '" + command_line + "' " + how + "; its output ends:\n" + output_tail,
+        "check the surface for self-intersections (run 'tetgen -d' on it), or relax the "
+        "options (preserve_surface = false, a larger radius-edge ratio)");
   }
 
   TetMesh mesh = readTetgen(base);

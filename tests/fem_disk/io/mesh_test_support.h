@@ -75,7 +75,8 @@ inline std::string expectInputError(const std::function<void()>& action,
     const std::string message = error.what();
     for (const std::string& fragment : fragments) {
       EXPECT_NE(message.find(fragment), std::string::npos)
-          << "the message lacks '" << fragment << "':\n" << message;
+          << "the message lacks '" << fragment << "':\n"
+          << message;
     }
     return message;
   } catch (const std::exception& other) {
@@ -96,7 +97,8 @@ inline fem::TriMesh makeUnitCubeSurface() {
                                 {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},   // y = 0, y = 1
                                 {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};  // x = 0, x = 1
   cube.triangles.resize(3, 12);
-  for (int t = 0; t < 12; ++t) cube.triangles.col(t) << triangles[t][0], triangles[t][1], triangles[t][2];
+  for (int t = 0; t < 12; ++t)
+    cube.triangles.col(t) << triangles[t][0], triangles[t][1], triangles[t][2];
   return cube;
 }
 

@@ -1,9 +1,8 @@
 // Abaqus .inp: C3D4 meshes with arbitrary ids, keywords, continuation lines and bad input.
-#include "jawsim/fem_disk/io/abaqus_io.h"
-
 #include <gtest/gtest.h>
 
 #include "fem_disk/io/mesh_test_support.h"
+#include "jawsim/fem_disk/io/abaqus_io.h"
 #include "jawsim/fem_disk/mesh/box_mesh.h"
 
 namespace jawsim::fem {

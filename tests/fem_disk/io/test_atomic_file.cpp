@@ -1,11 +1,10 @@
 // AtomicFileWriter: the target appears only on commit, never half-written.
-#include "jawsim/fem_disk/io/atomic_file.h"
-
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "fem_disk/io/mesh_test_support.h"
+#include "jawsim/fem_disk/io/atomic_file.h"
 
 namespace jawsim::fem {
 namespace {

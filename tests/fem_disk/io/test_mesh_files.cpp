@@ -1,9 +1,8 @@
 // Reading and writing meshes by extension.
-#include "jawsim/fem_disk/io/mesh_files.h"
-
 #include <gtest/gtest.h>
 
 #include "fem_disk/io/mesh_test_support.h"
+#include "jawsim/fem_disk/io/mesh_files.h"
 #include "jawsim/fem_disk/mesh/box_mesh.h"
 #include "jawsim/fem_disk/mesh/mesh_checks.h"
 
@@ -45,18 +44,23 @@ TEST(MeshFiles, InvertedTetInAFileIsNamedWithTheFileAndIndex) {
   test::writeFile(path,
                   "*NODE\n1, 0, 0, 0\n2, 1, 0, 0\n3, 0, 1, 0\n4, 0, 0, 1\n5, 1, 1, 1\n"
                   "*ELEMENT, TYPE=C3D4\n1, 1, 2, 3, 4\n2, 2, 3, 5, 4\n");
-  const TetMesh mesh = readTetMesh(path);  // readers take tets as written ...
+  const TetMesh mesh = readTetMesh(path);                  // readers take tets as written ...
   expectInputError([&] { requireValidTets(mesh, path); },  // ... the check names them
                    {path + ": tet 1", "nodes 1, 2, 4, 3", "inverted"});
 }
 
 TEST(MeshFiles, UnknownExtensionsAreRefusedListingTheSupportedOnes) {
   ScratchDirectory dir;
-  expectInputError([&] { readTetMesh(dir.file("m.msh")); }, {"m.msh", "unknown tet mesh extension '.msh'", ".vtu", ".inp"});
-  expectInputError([&] { writeTetMesh(makeBoxTetMesh({0, 0, 0}, {1, 1, 1}, {1, 1, 1}), dir.file("m")); },
-                   {"no extension"});
+  expectInputError([&] { readTetMesh(dir.file("m.msh")); },
+                   {"m.msh", "unknown tet mesh extension '.msh'", ".vtu", ".inp"});
+  expectInputError(
+      [&] {
+        writeTetMesh(makeBoxTetMesh({0, 0, 0}, {1, 1, 1}, {1, 1, 1}), dir.file("m"));
+      },
+      {"no extension"});
   expectInputError([&] { readSurfaceMesh(dir.file("s.ply")); }, {"s.ply", "'.ply'", ".obj, .stl"});
-  expectInputError([&] { writeSurfaceMesh(test::makeUnitCubeSurface(), dir.file("dir.v1/s")); }, {"no extension"});
+  expectInputError([&] { writeSurfaceMesh(test::makeUnitCubeSurface(), dir.file("dir.v1/s")); },
+                   {"no extension"});
   EXPECT_TRUE(dir.listing().empty());
 }
 

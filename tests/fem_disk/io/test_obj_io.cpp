@@ -1,9 +1,8 @@
 // OBJ reading (odd syntax, CRLF, bad input) and round trips.
-#include "jawsim/fem_disk/io/obj_io.h"
-
 #include <gtest/gtest.h>
 
 #include "fem_disk/io/mesh_test_support.h"
+#include "jawsim/fem_disk/io/obj_io.h"
 
 namespace jawsim::fem {
 namespace {

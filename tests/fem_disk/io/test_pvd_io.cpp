@@ -1,11 +1,10 @@
 // PVD collections: round trip, escaping and bad input.
-#include "jawsim/fem_disk/io/pvd_io.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "fem_disk/io/mesh_test_support.h"
+#include "jawsim/fem_disk/io/pvd_io.h"
 
 namespace jawsim::fem {
 namespace {
@@ -33,7 +32,11 @@ TEST(PvdIo, RoundTripKeepsTimesAndFilesInOrder) {
 TEST(PvdIo, BadFramesAreRefusedAndNoFileIsLeft) {
   ScratchDirectory dir;
   const std::string path = dir.file("x.pvd");
-  expectInputError([&] { writePvd(path, {{0, "a.vtu"}, {NAN, "b.vtu"}}); }, {path + ": frame 1", "not finite"});
+  expectInputError(
+      [&] {
+        writePvd(path, {{0, "a.vtu"}, {NAN, "b.vtu"}});
+      },
+      {path + ": frame 1", "not finite"});
   expectInputError([&] { writePvd(path, {{0, ""}}); }, {path + ": frame 0", "empty"});
   EXPECT_TRUE(dir.listing().empty());
 }
@@ -41,7 +44,9 @@ TEST(PvdIo, BadFramesAreRefusedAndNoFileIsLeft) {
 TEST(PvdIo, ReaderNamesBadEntries) {
   ScratchDirectory dir;
   const std::string path = dir.file("x.pvd");
-  test::writeFile(path, "<VTKFile type=\"Collection\">\n<Collection>\n<DataSet timestep=\"soon\" file=\"a.vtu\"/>\n</Collection>\n</VTKFile>\n");
+  test::writeFile(path,
+                  "<VTKFile type=\"Collection\">\n<Collection>\n<DataSet timestep=\"soon\" "
+                  "file=\"a.vtu\"/>\n</Collection>\n</VTKFile>\n");
   expectInputError([&] { readPvd(path); }, {path + ":3", "'soon'"});
   test::writeFile(path, "<VTKFile type=\"UnstructuredGrid\"/>");
   expectInputError([&] { readPvd(path); }, {path + ":1", "not a VTK Collection"});

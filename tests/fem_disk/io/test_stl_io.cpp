@@ -1,11 +1,10 @@
 // STL, both encodings: detection, vertex merging, round trips and bad input.
-#include "jawsim/fem_disk/io/stl_io.h"
-
 #include <gtest/gtest.h>
 
 #include <cstring>
 
 #include "fem_disk/io/mesh_test_support.h"
+#include "jawsim/fem_disk/io/stl_io.h"
 #include "jawsim/fem_disk/mesh/sphere_surface.h"
 
 namespace jawsim::fem {
@@ -20,7 +19,8 @@ using test::writeFile;
 Eigen::MatrixXd cornerCoordinates(const TriMesh& mesh) {
   Eigen::MatrixXd corners(9, mesh.numTriangles());
   for (int t = 0; t < mesh.numTriangles(); ++t) {
-    for (int c = 0; c < 3; ++c) corners.block<3, 1>(3 * c, t) = mesh.vertices.col(mesh.triangles(c, t));
+    for (int c = 0; c < 3; ++c)
+      corners.block<3, 1>(3 * c, t) = mesh.vertices.col(mesh.triangles(c, t));
   }
   return corners;
 }

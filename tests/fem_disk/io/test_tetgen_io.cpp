@@ -1,9 +1,8 @@
 // TetGen .node/.ele/.face files: round trip, 0/1-based numbering, attributes, bad input.
-#include "jawsim/fem_disk/io/tetgen_io.h"
-
 #include <gtest/gtest.h>
 
 #include "fem_disk/io/mesh_test_support.h"
+#include "jawsim/fem_disk/io/tetgen_io.h"
 #include "jawsim/fem_disk/mesh/box_mesh.h"
 
 namespace jawsim::fem {
@@ -92,15 +91,18 @@ TEST(TetgenIo, OutOfRangeNodeAndQuadraticTetsAreRefused) {
   writeFile(dir.file("t.ele"), "1 4 0\n0 0 1 -1 3\n");
   expectInputError([&] { readTetgen(dir.file("t")); }, {dir.file("t.ele") + ":2", "node -1"});
   writeFile(dir.file("t.ele"), "1 10 0\n0 0 1 2 3 0 1 2 3 0 1\n");
-  expectInputError([&] { readTetgen(dir.file("t")); }, {dir.file("t.ele") + ":1", "10 nodes per tet", "-o2"});
+  expectInputError([&] { readTetgen(dir.file("t")); },
+                   {dir.file("t.ele") + ":1", "10 nodes per tet", "-o2"});
 }
 
 TEST(TetgenIo, FaceFileErrorsAreNamed) {
   ScratchDirectory dir;
   writeFile(dir.file("f.face"), "2 0\n0 0 1 2\n");
-  expectInputError([&] { readTetgenFace(dir.file("f.face"), 0); }, {dir.file("f.face") + ":2", "declares 2 faces"});
+  expectInputError([&] { readTetgenFace(dir.file("f.face"), 0); },
+                   {dir.file("f.face") + ":2", "declares 2 faces"});
   writeFile(dir.file("f.face"), "1 0\n1 0 1 2\n");
-  expectInputError([&] { readTetgenFace(dir.file("f.face"), 1); }, {dir.file("f.face") + ":2", "below the first index"});
+  expectInputError([&] { readTetgenFace(dir.file("f.face"), 1); },
+                   {dir.file("f.face") + ":2", "below the first index"});
 }
 
 }  // namespace

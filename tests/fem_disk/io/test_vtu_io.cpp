@@ -1,6 +1,4 @@
 // VTU: round trips with fields, hand-written ASCII and inline-binary files, and bad input.
-#include "jawsim/fem_disk/io/vtu_io.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -8,6 +6,7 @@
 #include <sstream>
 
 #include "fem_disk/io/mesh_test_support.h"
+#include "jawsim/fem_disk/io/vtu_io.h"
 #include "jawsim/fem_disk/mesh/box_mesh.h"
 #include "jawsim/fem_disk/mesh/sphere_surface.h"
 
@@ -63,18 +62,22 @@ std::string twoTetFile(const std::string& root_attributes, const std::string& po
                        const std::string& connectivity_array, const std::string& offsets_array,
                        const std::string& types_array, const std::string& point_data = "") {
   return "<?xml version=\"1.0\"?>\n<!-- hand-written -->\n<VTKFile type=\"UnstructuredGrid\" " +
-         root_attributes + ">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"5\" NumberOfCells=\"2\">\n" +
-         point_data + "<Points>\n" + points_array + "</Points>\n<Cells>\n" + connectivity_array +
-         offsets_array + types_array + "</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+         root_attributes +
+         ">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"5\" NumberOfCells=\"2\">\n" + point_data +
+         "<Points>\n" + points_array + "</Points>\n<Cells>\n" + connectivity_array + offsets_array +
+         types_array + "</Cells>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
 }
 
 const std::string kAsciiPoints =
     "<DataArray type=\"Float32\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1 "
     "1 1 1</DataArray>\n";
 const std::string kAsciiConnectivity =
-    "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2 3\n 1 4 2 3</DataArray>\n";
-const std::string kAsciiOffsets = "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">4 8</DataArray>\n";
-const std::string kAsciiTypes = "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10 10</DataArray>\n";
+    "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2 3\n 1 4 2 "
+    "3</DataArray>\n";
+const std::string kAsciiOffsets =
+    "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">4 8</DataArray>\n";
+const std::string kAsciiTypes =
+    "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10 10</DataArray>\n";
 
 TEST(VtuIo, TetRoundTripWithFieldsIsBitExact) {
   ScratchDirectory dir;
@@ -86,7 +89,8 @@ TEST(VtuIo, TetRoundTripWithFieldsIsBitExact) {
   FieldData von_mises{"von_mises_Pa", 1, {}};
   for (int e = 0; e < mesh.numTets(); ++e) von_mises.values.push_back(1e5 / (e + 3.0));
   fields.cell_data.push_back(von_mises);
-  fields.cell_data.push_back({"stress <tensor> & \"more\"", 9, std::vector<double>(9 * mesh.numTets(), -0.25)});
+  fields.cell_data.push_back(
+      {"stress <tensor> & \"more\"", 9, std::vector<double>(9 * mesh.numTets(), -0.25)});
   writeVtu(dir.file("m.vtu"), mesh, fields);
 
   VtuFields back_fields;
@@ -108,12 +112,15 @@ TEST(VtuIo, SurfaceIsWrittenAsTrianglesAndRefusedAsTetMesh) {
   ScratchDirectory dir;
   const TriMesh sphere = makeIcosphere(1.0, 1);
   writeVtu(dir.file("s.vtu"), sphere,
-           {{{"height", 1, std::vector<double>(sphere.vertices.row(2).begin(), sphere.vertices.row(2).end())}}, {}});
+           {{{"height", 1,
+              std::vector<double>(sphere.vertices.row(2).begin(), sphere.vertices.row(2).end())}},
+            {}});
   const std::string text = test::readFile(dir.file("s.vtu"));
   EXPECT_NE(text.find("NumberOfCells=\"80\""), std::string::npos);
   EXPECT_NE(text.find(" 5 5 5"), std::string::npos);
-  expectInputError([&] { readVtu(dir.file("s.vtu")); },
-                   {dir.file("s.vtu"), "cell 0", "cell type 5 (triangle)", "VTK_TETRA = 10", "Fix:"});
+  expectInputError(
+      [&] { readVtu(dir.file("s.vtu")); },
+      {dir.file("s.vtu"), "cell 0", "cell type 5 (triangle)", "VTK_TETRA = 10", "Fix:"});
 }
 
 TEST(VtuIo, ReadsHandWrittenAsciiFile) {
@@ -145,17 +152,19 @@ TEST_P(VtuBinary, ReadsInlineBase64WithEitherHeaderType) {
     return uint64_header ? binaryArray<std::uint64_t>(values, split_blocks)
                          : binaryArray<std::uint32_t>(values, split_blocks);
   };
-  const std::string file = twoTetFile(
-      std::string("version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"") +
-          (uint64_header ? "UInt64" : "UInt32") + "\"",
-      "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">\n  " + encode(points) +
-          "\n</DataArray>\n",
-      "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"binary\">" + encode(connectivity) +
-          "</DataArray>\n",
-      "<DataArray type=\"Int32\" Name=\"offsets\" format=\"binary\">" + encode(offsets) + "</DataArray>\n",
-      "<DataArray type=\"UInt8\" Name=\"types\" format=\"binary\">" + encode(types) + "</DataArray>\n",
-      "<PointData><DataArray type=\"Float32\" Name=\"T\" format=\"binary\">" + encode(temperature) +
-          "</DataArray></PointData>\n");
+  const std::string file =
+      twoTetFile(std::string("version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"") +
+                     (uint64_header ? "UInt64" : "UInt32") + "\"",
+                 "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"binary\">\n  " +
+                     encode(points) + "\n</DataArray>\n",
+                 "<DataArray type=\"Int64\" Name=\"connectivity\" format=\"binary\">" +
+                     encode(connectivity) + "</DataArray>\n",
+                 "<DataArray type=\"Int32\" Name=\"offsets\" format=\"binary\">" + encode(offsets) +
+                     "</DataArray>\n",
+                 "<DataArray type=\"UInt8\" Name=\"types\" format=\"binary\">" + encode(types) +
+                     "</DataArray>\n",
+                 "<PointData><DataArray type=\"Float32\" Name=\"T\" format=\"binary\">" +
+                     encode(temperature) + "</DataArray></PointData>\n");
   ScratchDirectory dir;
   writeFile(dir.file("b.vtu"), file);
   VtuFields fields;
@@ -172,11 +181,11 @@ INSTANTIATE_TEST_SUITE_P(HeaderAndBlocks, VtuBinary,
 
 TEST(VtuIo, CompressedAndAppendedDataAreRefusedWithReexportAdvice) {
   ScratchDirectory dir;
-  writeFile(dir.file("z.vtu"),
-            twoTetFile("compressor=\"vtkZLibDataCompressor\"", kAsciiPoints, kAsciiConnectivity,
-                       kAsciiOffsets, kAsciiTypes));
-  expectInputError([&] { readVtu(dir.file("z.vtu")); },
-                   {dir.file("z.vtu") + ":3", "compressed", "vtkZLibDataCompressor", "Compressor Type 'None'"});
+  writeFile(dir.file("z.vtu"), twoTetFile("compressor=\"vtkZLibDataCompressor\"", kAsciiPoints,
+                                          kAsciiConnectivity, kAsciiOffsets, kAsciiTypes));
+  expectInputError(
+      [&] { readVtu(dir.file("z.vtu")); },
+      {dir.file("z.vtu") + ":3", "compressed", "vtkZLibDataCompressor", "Compressor Type 'None'"});
   writeFile(dir.file("p.vtu"),
             "<VTKFile type=\"UnstructuredGrid\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"5\" "
             "NumberOfCells=\"2\">\n<Points><DataArray type=\"Float64\" NumberOfComponents=\"3\" "
@@ -188,9 +197,10 @@ TEST(VtuIo, CompressedAndAppendedDataAreRefusedWithReexportAdvice) {
 
 TEST(VtuIo, UnsupportedCellTypeIsNamedWithTheCell) {
   ScratchDirectory dir;
-  writeFile(dir.file("q.vtu"),
-            twoTetFile("", kAsciiPoints, kAsciiConnectivity, kAsciiOffsets,
-                       "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10 24</DataArray>\n"));
+  writeFile(
+      dir.file("q.vtu"),
+      twoTetFile("", kAsciiPoints, kAsciiConnectivity, kAsciiOffsets,
+                 "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10 24</DataArray>\n"));
   expectInputError([&] { readVtu(dir.file("q.vtu")); },
                    {dir.file("q.vtu") + ":13", "cell 1", "cell type 24 (quadratic tetra)"});
 }
@@ -199,32 +209,49 @@ TEST(VtuIo, InconsistentArraysAreNamed) {
   ScratchDirectory dir;
   const std::string path = dir.file("bad.vtu");
   writeFile(path, twoTetFile("", kAsciiPoints,
-                             "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 2 3 1 5 2 3</DataArray>\n",
+                             "<DataArray type=\"Int32\" Name=\"connectivity\" format=\"ascii\">0 1 "
+                             "2 3 1 5 2 3</DataArray>\n",
                              kAsciiOffsets, kAsciiTypes));
-  expectInputError([&] { readVtu(path); }, {path + ":10", "connectivity", "cell 1", "node index 5"});
-  writeFile(path, twoTetFile("", kAsciiPoints, kAsciiConnectivity,
-                             "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">4 9</DataArray>\n",
-                             kAsciiTypes));
+  expectInputError([&] { readVtu(path); },
+                   {path + ":10", "connectivity", "cell 1", "node index 5"});
+  writeFile(
+      path,
+      twoTetFile("", kAsciiPoints, kAsciiConnectivity,
+                 "<DataArray type=\"Int32\" Name=\"offsets\" format=\"ascii\">4 9</DataArray>\n",
+                 kAsciiTypes));
   expectInputError([&] { readVtu(path); }, {path + ":12", "offsets", "cell 1"});
-  writeFile(path, twoTetFile("", "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1 1 1</DataArray>\n",
+  writeFile(path, twoTetFile("",
+                             "<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+                             "format=\"ascii\">0 0 0 1 0 0 0 1 0 0 0 1 1 1</DataArray>\n",
                              kAsciiConnectivity, kAsciiOffsets, kAsciiTypes));
   expectInputError([&] { readVtu(path); }, {path + ":7", "14 coordinates for 5 points"});
-  writeFile(path, twoTetFile("", "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">0 0 0 1 0 0 0 one 0 0 0 1 1 1 1</DataArray>\n",
+  writeFile(path, twoTetFile("",
+                             "<DataArray type=\"Float64\" NumberOfComponents=\"3\" "
+                             "format=\"ascii\">0 0 0 1 0 0 0 one 0 0 0 1 1 1 1</DataArray>\n",
                              kAsciiConnectivity, kAsciiOffsets, kAsciiTypes));
   expectInputError([&] { readVtu(path); }, {path + ":7", "value 7 ('one')"});
-  writeFile(path, twoTetFile("", kAsciiPoints, kAsciiConnectivity, kAsciiOffsets, kAsciiTypes,
-                             "<CellData><DataArray type=\"Float64\" Name=\"s\">1 2 3</DataArray></CellData>\n"));
-  expectInputError([&] { VtuFields f; readVtu(path, &f); }, {path + ":6", "'s'", "3 values"});
-  writeFile(path, twoTetFile("header_type=\"UInt32\"", kAsciiPoints, kAsciiConnectivity, kAsciiOffsets,
-                             "<DataArray type=\"UInt8\" Name=\"types\" format=\"binary\">" +
-                                 base64({200, 0, 0, 0, 10, 10}) + "</DataArray>\n"));
+  writeFile(path,
+            twoTetFile(
+                "", kAsciiPoints, kAsciiConnectivity, kAsciiOffsets, kAsciiTypes,
+                "<CellData><DataArray type=\"Float64\" Name=\"s\">1 2 3</DataArray></CellData>\n"));
+  expectInputError(
+      [&] {
+        VtuFields f;
+        readVtu(path, &f);
+      },
+      {path + ":6", "'s'", "3 values"});
+  writeFile(path,
+            twoTetFile("header_type=\"UInt32\"", kAsciiPoints, kAsciiConnectivity, kAsciiOffsets,
+                       "<DataArray type=\"UInt8\" Name=\"types\" format=\"binary\">" +
+                           base64({200, 0, 0, 0, 10, 10}) + "</DataArray>\n"));
   expectInputError([&] { readVtu(path); }, {path + ":13", "announces 200 bytes", "only 2"});
 }
 
 TEST(VtuIo, MalformedAndTruncatedXmlIsNamedWithTheLine) {
   ScratchDirectory dir;
   const std::string path = dir.file("x.vtu");
-  const std::string whole = twoTetFile("", kAsciiPoints, kAsciiConnectivity, kAsciiOffsets, kAsciiTypes);
+  const std::string whole =
+      twoTetFile("", kAsciiPoints, kAsciiConnectivity, kAsciiOffsets, kAsciiTypes);
   writeFile(path, whole.substr(0, whole.size() / 2));
   expectInputError([&] { readVtu(path); }, {path + ":", "malformed XML", "truncated"});
   std::string mismatched = whole;
@@ -239,10 +266,16 @@ TEST(VtuIo, MalformedAndTruncatedXmlIsNamedWithTheLine) {
 TEST(VtuIo, WriterRefusesInconsistentFields) {
   ScratchDirectory dir;
   const TetMesh mesh = test::makeTwoTets();
-  expectInputError([&] { writeVtu(dir.file("f.vtu"), mesh, {{{"u", 3, std::vector<double>(14)}}, {}}); },
-                   {dir.file("f.vtu"), "point data 'u'", "14 values", "5 × 3 = 15"});
-  expectInputError([&] { writeVtu(dir.file("f.vtu"), mesh, {{}, {{"a", 1, {1, 2}}, {"a", 1, {1, 2}}}}); },
-                   {"cell data 'a'", "used twice"});
+  expectInputError(
+      [&] {
+        writeVtu(dir.file("f.vtu"), mesh, {{{"u", 3, std::vector<double>(14)}}, {}});
+      },
+      {dir.file("f.vtu"), "point data 'u'", "14 values", "5 × 3 = 15"});
+  expectInputError(
+      [&] {
+        writeVtu(dir.file("f.vtu"), mesh, {{}, {{"a", 1, {1, 2}}, {"a", 1, {1, 2}}}});
+      },
+      {"cell data 'a'", "used twice"});
   EXPECT_TRUE(dir.listing().empty());
 }
 

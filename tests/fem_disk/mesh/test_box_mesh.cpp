@@ -1,9 +1,8 @@
 // Structured box tet meshes: counts, positive tets, conformity, exact corners, bad input.
-#include "jawsim/fem_disk/mesh/box_mesh.h"
-
 #include <gtest/gtest.h>
 
 #include "fem_disk/io/mesh_test_support.h"
+#include "jawsim/fem_disk/mesh/box_mesh.h"
 #include "jawsim/fem_disk/mesh/mesh_checks.h"
 #include "jawsim/fem_disk/mesh/surface_extraction.h"
 
@@ -35,10 +34,16 @@ TEST(BoxMesh, HexesAreSplitConformingly) {
 }
 
 TEST(BoxMesh, BadArgumentsAreRefused) {
-  test::expectInputError([] { makeBoxTetMesh({0, 0, 0}, {1, 0, 1}, {1, 1, 1}); },
-                         {"makeBoxTetMesh", "empty", "lower < upper"});
-  test::expectInputError([] { makeBoxTetMesh({0, 0, 0}, {1, 1, 1}, {1, 0, 1}); },
-                         {"makeBoxTetMesh", "at least 1"});
+  test::expectInputError(
+      [] {
+        makeBoxTetMesh({0, 0, 0}, {1, 0, 1}, {1, 1, 1});
+      },
+      {"makeBoxTetMesh", "empty", "lower < upper"});
+  test::expectInputError(
+      [] {
+        makeBoxTetMesh({0, 0, 0}, {1, 1, 1}, {1, 0, 1});
+      },
+      {"makeBoxTetMesh", "at least 1"});
   test::expectInputError([] { makeBoxTetMesh({0, 0, 0}, {1, NAN, 1}, {1, 1, 1}); }, {"not finite"});
 }
 

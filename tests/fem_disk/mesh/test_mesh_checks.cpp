@@ -1,12 +1,11 @@
 // Surface and tet-mesh checks on hand-built meshes with known defects.
-#include "jawsim/fem_disk/mesh/mesh_checks.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "fem_disk/io/mesh_test_support.h"
 #include "jawsim/fem_disk/mesh/box_mesh.h"
+#include "jawsim/fem_disk/mesh/mesh_checks.h"
 #include "jawsim/fem_disk/mesh/sphere_surface.h"
 
 namespace jawsim::fem {
@@ -20,7 +19,8 @@ TriMesh withoutTriangles(const TriMesh& mesh, std::vector<int> removed) {
   result.triangles.resize(3, mesh.numTriangles() - static_cast<int>(removed.size()));
   int kept = 0;
   for (int t = 0; t < mesh.numTriangles(); ++t) {
-    if (std::find(removed.begin(), removed.end(), t) == removed.end()) result.triangles.col(kept++) = mesh.triangles.col(t);
+    if (std::find(removed.begin(), removed.end(), t) == removed.end())
+      result.triangles.col(kept++) = mesh.triangles.col(t);
   }
   return result;
 }
@@ -69,8 +69,8 @@ TEST(CheckSurface, FlippedTriangleGivesThreeInconsistentEdges) {
   EXPECT_EQ(report.inconsistently_oriented_edges, 3);
   EXPECT_EQ(report.boundary_edges, 0);
   expectInputError([&] { requireClosedManifold(cube, "flipped.obj"); },
-                   {"flipped.obj", "3 inconsistently oriented edges", "first inconsistently oriented edge",
-                    "Re-Orient"});
+                   {"flipped.obj", "3 inconsistently oriented edges",
+                    "first inconsistently oriented edge", "Re-Orient"});
 }
 
 TEST(CheckSurface, FanOfThreeTrianglesOnOneEdgeIsNonManifold) {
@@ -88,7 +88,8 @@ TEST(CheckSurface, FanOfThreeTrianglesOnOneEdgeIsNonManifold) {
   EXPECT_EQ(report.boundary_edges, 6);
   EXPECT_EQ(report.components, 1);
   expectInputError([&] { requireClosedManifold(fan, "fan"); },
-                   {"1 non-manifold edges", "first non-manifold edge: vertices 0-1", "used by 3 triangles (0, 1, 2)"});
+                   {"1 non-manifold edges", "first non-manifold edge: vertices 0-1",
+                    "used by 3 triangles (0, 1, 2)"});
 }
 
 TEST(CheckSurface, DegenerateTrianglesAndComponentsAreCounted) {
@@ -104,7 +105,8 @@ TEST(CheckSurface, DegenerateTrianglesAndComponentsAreCounted) {
   EXPECT_NEAR(report.signed_volume, 2.0, 1e-12);
 
   TriMesh sliver = cube;
-  sliver.vertices.col(7) = sliver.vertices.col(6) + 1e-9 * (sliver.vertices.col(5) - sliver.vertices.col(6));
+  sliver.vertices.col(7) =
+      sliver.vertices.col(6) + 1e-9 * (sliver.vertices.col(5) - sliver.vertices.col(6));
   report = checkSurface(sliver);  // x = 1 and y = 1 triangles with vertex 7 squashed flat
   EXPECT_GE(report.degenerate_triangles, 1);
   EXPECT_FALSE(report.isClosedManifold());
@@ -137,11 +139,12 @@ TEST(TetChecks, InvertedTetIsNamedByIndexAndNodes) {
   TetMesh mesh = makeBoxTetMesh({0, 0, 0}, {1, 1, 1}, {2, 2, 2});
   std::swap(mesh.tets(2, 17), mesh.tets(3, 17));
   std::swap(mesh.tets(0, 30), mesh.tets(1, 30));
-  const std::string nodes = std::to_string(mesh.tets(0, 17)) + ", " + std::to_string(mesh.tets(1, 17)) + ", " +
-                            std::to_string(mesh.tets(2, 17)) + ", " + std::to_string(mesh.tets(3, 17));
+  const std::string nodes =
+      std::to_string(mesh.tets(0, 17)) + ", " + std::to_string(mesh.tets(1, 17)) + ", " +
+      std::to_string(mesh.tets(2, 17)) + ", " + std::to_string(mesh.tets(3, 17));
   expectInputError([&] { requireValidTets(mesh, "disk.vtu"); },
-                   {"disk.vtu: tet 17", "tet 17 (nodes " + nodes + ") is inverted", "2 inverted and 0 degenerate of 48",
-                    "swap two nodes"});
+                   {"disk.vtu: tet 17", "tet 17 (nodes " + nodes + ") is inverted",
+                    "2 inverted and 0 degenerate of 48", "swap two nodes"});
   mesh = makeBoxTetMesh({0, 0, 0}, {1, 1, 1}, {2, 2, 2});
   for (int e = 0; e < mesh.numTets(); ++e) std::swap(mesh.tets(2, e), mesh.tets(3, e));
   expectInputError([&] { requireValidTets(mesh, "flipped.inp"); },
@@ -152,10 +155,12 @@ TEST(TetChecks, DegenerateTetsAreNamed) {
   TetMesh flat = test::makeTwoTets();
   flat.nodes.col(4) = (flat.nodes.col(1) + flat.nodes.col(2) + flat.nodes.col(3)) / 3.0 +
                       Eigen::Vector3d::Constant(1e-13);  // on face (1, 2, 3) to 1e-13
-  expectInputError([&] { requireValidTets(flat, "m"); }, {"m: tet 1", "is degenerate", "0 inverted and 1 degenerate"});
+  expectInputError([&] { requireValidTets(flat, "m"); },
+                   {"m: tet 1", "is degenerate", "0 inverted and 1 degenerate"});
   TetMesh repeated = test::makeTwoTets();
   repeated.tets(3, 0) = repeated.tets(1, 0);
-  expectInputError([&] { requireValidTets(repeated, "m"); }, {"m: tet 0", "nodes 0, 1, 2, 1", "degenerate"});
+  expectInputError([&] { requireValidTets(repeated, "m"); },
+                   {"m: tet 0", "nodes 0, 1, 2, 1", "degenerate"});
 }
 
 TEST(TetChecks, RangeFinitenessAndEmptinessAreChecked) {

@@ -1,6 +1,4 @@
 // Scaling and rigid transforms: positions, invariants, refused arguments.
-#include "jawsim/fem_disk/mesh/mesh_transform.h"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -8,6 +6,7 @@
 #include "fem_disk/io/mesh_test_support.h"
 #include "jawsim/fem_disk/mesh/box_mesh.h"
 #include "jawsim/fem_disk/mesh/mesh_checks.h"
+#include "jawsim/fem_disk/mesh/mesh_transform.h"
 
 namespace jawsim::fem {
 namespace {
@@ -25,7 +24,8 @@ TEST(MeshTransform, ScaleMultipliesPositionsAndVolumes) {
 TEST(MeshTransform, RotationAndTranslationKeepVolumeAndOrientation) {
   // The jaw data's file → world rotation (README of fem_jaw): axis-angle, −9.54211°.
   const Eigen::Matrix3d R =
-      Eigen::AngleAxisd(-9.54211 * M_PI / 180, Eigen::Vector3d(0.975111, -0.20221, 0.0909384).normalized())
+      Eigen::AngleAxisd(-9.54211 * M_PI / 180,
+                        Eigen::Vector3d(0.975111, -0.20221, 0.0909384).normalized())
           .toRotationMatrix();
   const Eigen::Vector3d t(0, 7, -7);
   TriMesh cube = test::makeUnitCubeSurface();
@@ -50,10 +50,12 @@ TEST(MeshTransform, NonRotationsAndBadFactorsAreRefused) {
   const Eigen::Matrix3d mirror = Eigen::Vector3d(1, 1, -1).asDiagonal();
   test::expectInputError([&] { transformInPlace(cube, mirror, Eigen::Vector3d::Zero()); },
                          {"transformInPlace", "not a proper rotation", "det R = -1"});
-  test::expectInputError([&] { transformInPlace(box, 2 * Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()); },
-                         {"not a proper rotation"});
-  test::expectInputError([&] { transformInPlace(box, Eigen::Matrix3d::Identity(), Eigen::Vector3d(NAN, 0, 0)); },
-                         {"not finite"});
+  test::expectInputError(
+      [&] { transformInPlace(box, 2 * Eigen::Matrix3d::Identity(), Eigen::Vector3d::Zero()); },
+      {"not a proper rotation"});
+  test::expectInputError(
+      [&] { transformInPlace(box, Eigen::Matrix3d::Identity(), Eigen::Vector3d(NAN, 0, 0)); },
+      {"not finite"});
   EXPECT_EQ(cube.vertices, test::makeUnitCubeSurface().vertices);  // untouched by refusals
 }
 

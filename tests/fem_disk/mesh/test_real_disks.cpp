@@ -50,7 +50,8 @@ TEST_P(RealDisk, SurfaceIsAClosedManifoldWithTheReadmeFigures) {
 
 TEST_P(RealDisk, TetgenMeshKeepsTheSurfaceAndItsVertexOrder) {
   const std::string tetgen = JAWSIM_TETGEN_EXECUTABLE;
-  if (tetgen.empty() || !std::filesystem::exists(tetgen)) GTEST_SKIP() << "the tetgen program was not found";
+  if (tetgen.empty() || !std::filesystem::exists(tetgen))
+    GTEST_SKIP() << "the tetgen program was not found";
   const TriMesh surface = readObj(path_);
   TetgenOptions options;  // -pq (ratio 2.0), no volume bound, -Y
   options.executable = tetgen;
@@ -60,9 +61,9 @@ TEST_P(RealDisk, TetgenMeshKeepsTheSurfaceAndItsVertexOrder) {
   RecordProperty("tets", mesh.numTets());
   RecordProperty("nodes", mesh.numNodes());
   RecordProperty("volume_mm3", std::to_string(tet_volume));
-  std::cout << GetParam().file << ": '" << run.command_line << "' gave " << mesh.numNodes() << " nodes ("
-            << run.num_added_nodes << " added), " << mesh.numTets() << " tets, volume " << tet_volume
-            << " mm^3\n";
+  std::cout << GetParam().file << ": '" << run.command_line << "' gave " << mesh.numNodes()
+            << " nodes (" << run.num_added_nodes << " added), " << mesh.numTets()
+            << " tets, volume " << tet_volume << " mm^3\n";
   requireValidTets(mesh, path_);
   EXPECT_GT(mesh.numTets(), surface.numTriangles());
   EXPECT_NEAR(tet_volume, calcSignedVolume(surface), 1e-9 * tet_volume);
@@ -71,14 +72,17 @@ TEST_P(RealDisk, TetgenMeshKeepsTheSurfaceAndItsVertexOrder) {
   const ExtractedSurface extracted = extractSurface(mesh);
   ASSERT_EQ(extracted.surface.numVertices(), surface.numVertices());
   EXPECT_EQ(extracted.surface.vertices, surface.vertices);
-  EXPECT_EQ(test::canonicalTriangles(extracted.surface.triangles), test::canonicalTriangles(surface.triangles));
+  EXPECT_EQ(test::canonicalTriangles(extracted.surface.triangles),
+            test::canonicalTriangles(surface.triangles));
 }
 
 INSTANTIATE_TEST_SUITE_P(FemJaw, RealDisk,
                          ::testing::Values(DiskData{"disc_left.obj", 2713, 5422, 523.183, 612.503},
-                                           DiskData{"disc_right_v2.obj", 1816, 3628, 513.775, 606.144}),
+                                           DiskData{"disc_right_v2.obj", 1816, 3628, 513.775,
+                                                    606.144}),
                          [](const auto& param_info) {
-                           return std::string(param_info.param.file).substr(0, std::string(param_info.param.file).find('.'));
+                           return std::string(param_info.param.file)
+                               .substr(0, std::string(param_info.param.file).find('.'));
                          });
 
 }  // namespace

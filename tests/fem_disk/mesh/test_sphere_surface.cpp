@@ -1,14 +1,12 @@
 // Icospheres: counts, radius, outward orientation, convergence of volume.
-#include "jawsim/fem_disk/mesh/sphere_surface.h"
-
 #include <gtest/gtest.h>
 
-#include <cmath>
-
 #include <Eigen/Geometry>
+#include <cmath>
 
 #include "fem_disk/io/mesh_test_support.h"
 #include "jawsim/fem_disk/mesh/mesh_checks.h"
+#include "jawsim/fem_disk/mesh/sphere_surface.h"
 
 namespace jawsim::fem {
 namespace {

@@ -1,6 +1,4 @@
 // Surface extraction: closed, outward, counted, and the vertex-order invariant.
-#include "jawsim/fem_disk/mesh/surface_extraction.h"
-
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -9,6 +7,7 @@
 #include "fem_disk/io/mesh_test_support.h"
 #include "jawsim/fem_disk/mesh/box_mesh.h"
 #include "jawsim/fem_disk/mesh/mesh_checks.h"
+#include "jawsim/fem_disk/mesh/surface_extraction.h"
 
 namespace jawsim::fem {
 namespace {
@@ -26,7 +25,8 @@ TEST(ExtractSurface, BoxSurfaceIsClosedOutwardAndCountedRight) {
   EXPECT_EQ(extracted.surface.numTriangles(), 4 * (nx * ny + ny * nz + nx * nz));
   const int interior = (nx - 1) * (ny - 1) * (nz - 1);
   EXPECT_EQ(extracted.surface.numVertices(), box.numNodes() - interior);
-  ASSERT_EQ(extracted.surface_to_node.size(), static_cast<std::size_t>(extracted.surface.numVertices()));
+  ASSERT_EQ(extracted.surface_to_node.size(),
+            static_cast<std::size_t>(extracted.surface.numVertices()));
   for (std::size_t k = 0; k < extracted.surface_to_node.size(); ++k) {
     if (k > 0) {
       EXPECT_LT(extracted.surface_to_node[k - 1], extracted.surface_to_node[k]);
@@ -46,13 +46,16 @@ TEST(ExtractSurface, SurfaceNodesNumberedFirstKeepTheirIndices) {
     if (!std::binary_search(boundary.begin(), boundary.end(), node)) order.push_back(node);
   }
   std::vector<int> new_index(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k) new_index[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
+  for (std::size_t k = 0; k < order.size(); ++k)
+    new_index[static_cast<std::size_t>(order[k])] = static_cast<int>(k);
   TetMesh renumbered;
   renumbered.nodes.resize(3, box.numNodes());
-  for (std::size_t k = 0; k < order.size(); ++k) renumbered.nodes.col(static_cast<Eigen::Index>(k)) = box.nodes.col(order[k]);
+  for (std::size_t k = 0; k < order.size(); ++k)
+    renumbered.nodes.col(static_cast<Eigen::Index>(k)) = box.nodes.col(order[k]);
   renumbered.tets = box.tets;
   for (int e = 0; e < box.numTets(); ++e) {
-    for (int c = 0; c < 4; ++c) renumbered.tets(c, e) = new_index[static_cast<std::size_t>(box.tets(c, e))];
+    for (int c = 0; c < 4; ++c)
+      renumbered.tets(c, e) = new_index[static_cast<std::size_t>(box.tets(c, e))];
   }
   const ExtractedSurface extracted = extractSurface(renumbered);
   const int surface_count = static_cast<int>(boundary.size());
@@ -80,7 +83,8 @@ TEST(ExtractSurface, FaceSharedByThreeTetsIsAnInputError) {
   mesh.nodes.col(5) << 2, 2, 2;
   mesh.tets.conservativeResize(4, 3);
   mesh.tets.col(2) << 1, 5, 2, 3;
-  test::expectInputError([&] { extractSurface(mesh); }, {"face (1, 2, 3)", "3 or more tets", "tets 0, 2"});
+  test::expectInputError([&] { extractSurface(mesh); },
+                         {"face (1, 2, 3)", "3 or more tets", "tets 0, 2"});
   mesh.tets(0, 2) = 6;
   test::expectInputError([&] { extractSurface(mesh); }, {"tet 2", "node index 6"});
 }
@@ -90,7 +94,8 @@ TEST(ExtractSurface, HundredThousandTetsTakeWellUnderASecond) {
   ASSERT_GT(box.numTets(), 100000);
   const auto start = std::chrono::steady_clock::now();
   const ExtractedSurface extracted = extractSurface(box);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   RecordProperty("extract_seconds_101k_tets", std::to_string(seconds));
   EXPECT_EQ(extracted.surface.numTriangles(), 4 * (26 * 26 + 26 * 25 + 26 * 25));
   EXPECT_LT(seconds, 2.0) << "extractSurface is not O(E) any more";

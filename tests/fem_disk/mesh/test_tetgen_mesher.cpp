@@ -1,7 +1,5 @@
 // Meshing through the tetgen program: validity, volume, surface and vertex-order preservation,
 // refusals. Skipped when the program is not installed.
-#include "jawsim/fem_disk/mesh/tetgen_mesher.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -11,6 +9,7 @@
 #include "jawsim/fem_disk/mesh/mesh_checks.h"
 #include "jawsim/fem_disk/mesh/sphere_surface.h"
 #include "jawsim/fem_disk/mesh/surface_extraction.h"
+#include "jawsim/fem_disk/mesh/tetgen_mesher.h"
 
 namespace jawsim::fem {
 namespace {
@@ -20,7 +19,8 @@ class TetgenMesher : public ::testing::Test {
   void SetUp() override {
     executable_ = JAWSIM_TETGEN_EXECUTABLE;
     if (executable_.empty() || !std::filesystem::exists(executable_)) {
-      GTEST_SKIP() << "the tetgen program was not found at configure time (Debian: apt-get install tetgen)";
+      GTEST_SKIP()
+          << "the tetgen program was not found at configure time (Debian: apt-get install tetgen)";
     }
   }
   TetgenOptions options() const {
@@ -62,7 +62,8 @@ TEST_F(TetgenMesher, IcosphereGivesAValidMeshWithTheSurfacePreservedExactly) {
   EXPECT_TRUE(checkSurface(extracted.surface).isClosedManifold());
   ASSERT_EQ(extracted.surface.numVertices(), sphere.numVertices());
   EXPECT_EQ(extracted.surface.vertices, sphere.vertices);
-  EXPECT_EQ(test::canonicalTriangles(extracted.surface.triangles), test::canonicalTriangles(sphere.triangles));
+  EXPECT_EQ(test::canonicalTriangles(extracted.surface.triangles),
+            test::canonicalTriangles(sphere.triangles));
 }
 
 TEST_F(TetgenMesher, DefaultOptionsAndNoRefinement) {
@@ -76,7 +77,8 @@ TEST_F(TetgenMesher, DefaultOptionsAndNoRefinement) {
   plain.preserve_surface = false;
   const TetMesh coarse = meshWithTetgen(sphere, plain, "sphere", &run);
   EXPECT_NE(run.command_line.find(" -pzFQ "), std::string::npos) << run.command_line;
-  EXPECT_EQ(coarse.numNodes(), sphere.numVertices()) << "-p alone adds no points to a convex surface";
+  EXPECT_EQ(coarse.numNodes(), sphere.numVertices())
+      << "-p alone adds no points to a convex surface";
   for (const TetMesh* mesh : {&quality, &coarse}) {
     requireValidTets(*mesh, "sphere");
     EXPECT_NEAR(calcTetMeshVolume(*mesh), calcSignedVolume(sphere), 1e-12);
@@ -89,8 +91,9 @@ TEST_F(TetgenMesher, OpenSurfaceIsRefusedBeforeRunningTetgen) {
   open_cube.triangles.conservativeResize(3, 11);
   TetgenOptions o = options();
   o.executable = "/nonexistent/tetgen";  // proves the check comes first
-  test::expectInputError([&] { meshWithTetgen(open_cube, o, "cube.obj"); },
-                         {"cube.obj", "not a closed", "3 boundary edges", "first boundary edge", "close the holes"});
+  test::expectInputError(
+      [&] { meshWithTetgen(open_cube, o, "cube.obj"); },
+      {"cube.obj", "not a closed", "3 boundary edges", "first boundary edge", "close the holes"});
 }
 
 TEST_F(TetgenMesher, UnusedVerticesAndBadOptionsAreRefused) {
@@ -113,7 +116,8 @@ TEST_F(TetgenMesher, MissingOrFailingProgramIsReported) {
   TetgenOptions o = options();
   o.executable = "/nonexistent/bin/tetgen";
   test::expectInputError([&] { meshWithTetgen(test::makeUnitCubeSurface(), o, "cube.obj"); },
-                         {"cube.obj", "cannot run the TetGen program '/nonexistent/bin/tetgen'", "apt-get install tetgen"});
+                         {"cube.obj", "cannot run the TetGen program '/nonexistent/bin/tetgen'",
+                          "apt-get install tetgen"});
   o.executable = "false";  // runs, exits with status 1, writes nothing
   test::expectInputError([&] { meshWithTetgen(test::makeUnitCubeSurface(), o, "cube.obj"); },
                          {"cube.obj", "TetGen failed", "exited with status 1"});
@@ -128,8 +132,8 @@ TEST_F(TetgenMesher, SelfIntersectingSurfaceGivesTetgensOwnMessage) {
   two.vertices << cube.vertices, (cube.vertices.array() + 0.5).matrix();
   two.triangles.resize(3, 24);
   two.triangles << cube.triangles, (cube.triangles.array() + 8).matrix();
-  const std::string message =
-      test::expectInputError([&] { meshWithTetgen(two, options(), "overlap.obj"); }, {"overlap.obj", "TetGen failed"});
+  const std::string message = test::expectInputError(
+      [&] { meshWithTetgen(two, options(), "overlap.obj"); }, {"overlap.obj", "TetGen failed"});
   EXPECT_NE(message.find("its output ends"), std::string::npos);
 }
 

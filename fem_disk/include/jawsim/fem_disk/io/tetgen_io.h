@@ -1,6 +1,7 @@
 #pragma once
 /// @file
-/// TetGen's `.node`, `.ele` and `.face` files (https://wias-berlin.de/software/tetgen/fformats.html).
+/// TetGen's `.node`, `.ele` and `.face` files
+/// (https://wias-berlin.de/software/tetgen/fformats.html).
 
 #include <string>
 

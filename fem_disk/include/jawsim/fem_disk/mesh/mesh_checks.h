@@ -20,7 +20,7 @@ struct SurfaceReport {
   int inconsistently_oriented_edges = 0;
   /// triangles with a repeated vertex index or with area ≤ 1e-12 × (longest edge)²
   int degenerate_triangles = 0;
-  int components = 0;  ///< connected pieces, triangles connected through shared edges
+  int components = 0;        ///< connected pieces, triangles connected through shared edges
   double signed_volume = 0;  ///< calcSignedVolume, in the surface's units³
   double area = 0;           ///< calcSurfaceArea, in the surface's units²
 

@@ -27,8 +27,8 @@ struct TetgenOptions {
 
 /// What one TetGen run did, for logs and reports.
 struct TetgenRun {
-  std::string command_line;    ///< the program and its arguments, as run
-  std::string output_tail;     ///< the end of TetGen's stdout and stderr
+  std::string command_line;      ///< the program and its arguments, as run
+  std::string output_tail;       ///< the end of TetGen's stdout and stderr
   int num_surface_vertices = 0;  ///< S: nodes 0..S−1 are the input vertices
   int num_added_nodes = 0;       ///< Steiner points TetGen added (nodes S..N−1)
 };
