@@ -66,19 +66,33 @@ double solveTip(double kappa, VolumetricFormulation formulation, int n_side) {
 }
 
 TEST(Verification, NodalPressureRemovesVolumetricLockingInBending) {
-  for (double kappa_over_mu : {50.0, 1000.0}) {  // 50: the paper's disk (κ = 9e7 Pa); 1000: ν ≈ 0.4995
-    const double kappa = kappa_over_mu * 2 * (kC1 + kC2);
-    const double reference = timoshenkoReference(kappa).reference_tip_m;
-    const double element = solveTip(kappa, VolumetricFormulation::kElement, 2) / reference;
-    const double nodal = solveTip(kappa, VolumetricFormulation::kNodal, 2) / reference;
-    const double nodal_fine = solveTip(kappa, VolumetricFormulation::kNodal, 3) / reference;
-    std::printf("κ/μ = %g: tip / Timoshenko: element %.3f, nodal %.3f, nodal (finer) %.3f\n", kappa_over_mu,
-                element, nodal, nodal_fine);
-    EXPECT_GT(nodal, element + 0.1);        // the remedy is a large improvement
-    EXPECT_NEAR(nodal, 1.0, 0.15);          // and close to the converged reference on a coarse mesh
-    EXPECT_LT(std::abs(nodal_fine - 1.0), std::abs(nodal - 1.0) + 0.02);  // and not diverging
-    if (kappa_over_mu > 100) EXPECT_LT(element, 0.6);  // the element formulation locks
+  // Compressible control (κ/μ = 2, ν ≈ 0.29): no volumetric locking, only the bending error of
+  // linear tets. With the remedy, the nearly incompressible beam must behave like it.
+  const double mu = 2 * (kC1 + kC2);
+  const auto ratio = [](double kappa, VolumetricFormulation f, int n) {
+    return solveTip(kappa, f, n) / timoshenkoReference(kappa).reference_tip_m;
+  };
+  std::vector<double> nodal_by_mesh;
+  for (int n : {2, 3, 4}) {
+    const double control = ratio(2 * mu, VolumetricFormulation::kElement, n);
+    const double element_50 = ratio(50 * mu, VolumetricFormulation::kElement, n);  // the paper's disk, κ = 9e7 Pa
+    const double nodal_50 = ratio(50 * mu, VolumetricFormulation::kNodal, n);
+    const double element_1000 = ratio(1000 * mu, VolumetricFormulation::kElement, n);  // ν ≈ 0.4995
+    const double nodal_1000 = ratio(1000 * mu, VolumetricFormulation::kNodal, n);
+    std::printf("%d tets across: tip / Timoshenko: compressible %.3f | κ/μ=50 element %.3f nodal %.3f | "
+                "κ/μ=1000 element %.3f nodal %.3f\n", n, control, element_50, nodal_50, element_1000, nodal_1000);
+    EXPECT_LT(element_1000, 0.25 * control);           // the element formulation locks ...
+    EXPECT_GT(nodal_1000, 0.8 * control);              // ... the nodal one does not
+    EXPECT_GT(nodal_50, element_50 + 0.1);
+    nodal_by_mesh.push_back(nodal_1000);
   }
+  // Refinement converges towards the beam solution: monotone, and the Richardson extrapolation
+  // (second order in h, h₃/h₄ = 4/3) within 10% of Timoshenko.
+  EXPECT_LT(nodal_by_mesh[0], nodal_by_mesh[1]);
+  EXPECT_LT(nodal_by_mesh[1], nodal_by_mesh[2]);
+  const double extrapolated = nodal_by_mesh[2] + (nodal_by_mesh[2] - nodal_by_mesh[1]) / (16.0 / 9.0 - 1.0);
+  std::printf("Richardson-extrapolated nodal tip / Timoshenko: %.3f\n", extrapolated);
+  EXPECT_NEAR(extrapolated, 1.0, 0.1);
 }
 
 }  // namespace

@@ -22,8 +22,12 @@ Matrix34d gatherNodes(const TetMesh& mesh, const Eigen::VectorXd& x, int e) {
   return xe;
 }
 
+// Below this many elements a parallel region costs more than it saves (one barrier per colour).
+constexpr int kMinElementsForThreads = 2048;
+
 int threadCount(const FemModel& model) {
 #ifdef JAWSIM_HAVE_OPENMP
+  if (model.numElements() < kMinElementsForThreads) return 1;
   return model.getOptions().num_threads > 0 ? model.getOptions().num_threads : omp_get_max_threads();
 #else
   (void)model;

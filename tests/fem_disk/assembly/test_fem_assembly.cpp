@@ -37,7 +37,7 @@ Eigen::VectorXd perturbed(const FemModel& model, unsigned seed, double amplitude
 }
 
 Eigen::MatrixXd denseStiffness(const FemData& data) {
-  return Eigen::MatrixXd(data.stiffness.selfadjointView<Eigen::Upper>());
+  return Eigen::MatrixXd(SparseMatrix(data.stiffness.selfadjointView<Eigen::Upper>()));
 }
 
 struct Case {
@@ -115,8 +115,9 @@ TEST(FemAssembly, ResultsAreBitwiseIdenticalForAnyThreadCount) {
     one.num_threads = 1;
     two.num_threads = 2;
     one.volumetric = two.volumetric = formulation;
-    const FemModel serial(smallBlock(6, 5, 4), diskMaterial(), one, "block");
-    const FemModel parallel(smallBlock(6, 5, 4), diskMaterial(), two, "block");
+    // Large enough (2880 tets) that the two-thread model really runs in parallel.
+    const FemModel serial(smallBlock(10, 8, 6), diskMaterial(), one, "block");
+    const FemModel parallel(smallBlock(10, 8, 6), diskMaterial(), two, "block");
     ASSERT_GT(serial.getColors().size(), 1u);
     const Eigen::VectorXd x = perturbed(serial, 3, 0.05e-3);
     FemData a(serial), b(parallel);
@@ -170,10 +171,14 @@ TEST(FemAssembly, LinearFieldPatchTestIsExactForEveryMaterialAndFormulation) {
     }
     ASSERT_EQ(interior, 8);
     Eigen::VectorXd x = model.getRestPositions();
-    const NewtonReport report = solveStaticEquilibrium(model, load, {}, &x);
+    NewtonOptions tight;
+    tight.force_tolerance = 1e-14;
+    tight.displacement_tolerance = 1e-15;
+    const NewtonReport report = solveStaticEquilibrium(model, load, tight, &x);
     ASSERT_TRUE(report.converged) << c.name << ": " << report.failure;
     for (int n = 0; n < model.numNodes(); ++n) {
-      EXPECT_LT((x.segment<3>(3 * n) - (A * X.col(n) + b)).norm(), 1e-12) << c.name << " node " << n;
+      // Exact up to round-off: 1e-12 of the 4 mm block.
+      EXPECT_LT((x.segment<3>(3 * n) - (A * X.col(n) + b)).norm(), 4e-15) << c.name << " node " << n;
     }
     // Constant strain: every element carries the same stress.
     const auto sigma = calcElementCauchyStress(model, x);

@@ -74,10 +74,13 @@ TEST(BackwardEuler, ConservesLinearMomentumAndAngularMomentumToFirstOrder) {
       const double t_end = 0.02;
       const double coarse = angularDrift(model, mode, 1e-4, t_end);
       const double fine = angularDrift(model, mode, 0.5e-4, t_end);
+      const double finer = angularDrift(model, mode, 0.25e-4, t_end);
+      std::printf("angular momentum drift over %g s: h = 100 µs %.3e, 50 µs %.3e, 25 µs %.3e\n", t_end, coarse, fine, finer);
       EXPECT_LT(coarse, 0.05);
-      // First order: halving h roughly halves the drift.
-      EXPECT_GT(coarse / fine, 1.6);
-      EXPECT_LT(coarse / fine, 2.5);
+      // First order: halving h roughly halves the drift, once in the asymptotic range.
+      EXPECT_GT(fine / finer, 1.7);
+      EXPECT_LT(fine / finer, 2.5);
+      EXPECT_GT(coarse / fine, 1.7);
     }
   }
 }
@@ -108,6 +111,7 @@ TEST(BackwardEuler, FullNewtonSatisfiesTheImplicitEquation) {
   options.mass = MassMatrixType::kConsistent;
   BackwardEulerIntegrator be(model, options);
   FemBodyState s = initialState(model);
+  for (int n = 0; n < model.numNodes(); ++n) s.x[3 * n] *= 1.1;  // stretched 10%: large forces
   const FemBodyState before = s;
   const double h = 2e-4;
   const StepReport report = be.step(h, {}, {}, {}, &s);

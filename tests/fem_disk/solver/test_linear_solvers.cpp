@@ -48,19 +48,19 @@ TEST(CholmodSolver, SolvesAndRefactorisesWithTheSameAnalysis) {
   ASSERT_TRUE(solver.factorize(A));
   Eigen::VectorXd x;
   solver.solve(b, &x);
-  const Eigen::MatrixXd dense = Eigen::MatrixXd(A.selfadjointView<Eigen::Upper>());
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(SparseMatrix(A.selfadjointView<Eigen::Upper>()));
   EXPECT_LT((dense * x - b).norm(), 1e-12 * b.norm());
   EXPECT_GT(solver.getFactorNonZeros(), A.nonZeros());
   // New values, same pattern: refactorise without a new analysis.
   const SparseMatrix A2 = gridMatrix(8, 2.0, 3.0);
   ASSERT_TRUE(solver.factorize(A2));
   solver.solve(b, &x);
-  const Eigen::VectorXd expected = Eigen::MatrixXd(A2.selfadjointView<Eigen::Upper>()).llt().solve(b);
+  const Eigen::VectorXd expected = Eigen::MatrixXd(SparseMatrix(A2.selfadjointView<Eigen::Upper>())).llt().solve(b);
   EXPECT_LT((x - expected).norm(), 1e-12 * expected.norm());
 }
 
 TEST(CholmodSolver, ReportsANonPositiveDefiniteMatrix) {
-  const SparseMatrix A = gridMatrix(5, -3.0);  // Laplacian eigenvalues start near 0: shifted indefinite
+  const SparseMatrix A = gridMatrix(5, -2.7);  // spectrum spans zero: indefinite
   CholmodSolver solver;
   solver.analyzePattern(A);
   EXPECT_FALSE(solver.factorize(A));
@@ -86,13 +86,14 @@ TEST(UmfpackSolver, SolvesAnUnsymmetricSystem) {
 }
 
 TEST(SymmetricSolver, FallsBackToLuForIndefiniteMatrices) {
-  const SparseMatrix A = gridMatrix(5, -3.0);
+  // Shift −2.7: indefinite but well away from the grid Laplacian's eigenvalues (−3 is one).
+  const SparseMatrix A = gridMatrix(5, -2.7);
   const Eigen::VectorXd b = randomVector(A.rows(), 3);
   SymmetricSolver solver;
   Eigen::VectorXd x;
   solver.solve(A, b, &x);
   EXPECT_EQ(solver.getIndefiniteFallbacks(), 1);
-  EXPECT_LT((Eigen::MatrixXd(A.selfadjointView<Eigen::Upper>()) * x - b).norm(), 1e-10 * b.norm());
+  EXPECT_LT((Eigen::MatrixXd(SparseMatrix(A.selfadjointView<Eigen::Upper>())) * x - b).norm(), 1e-10 * b.norm());
 }
 
 TEST(EliminateFixedDofs, ReplacesRowsAndColumnsByTheIdentity) {
@@ -100,7 +101,7 @@ TEST(EliminateFixedDofs, ReplacesRowsAndColumnsByTheIdentity) {
   std::vector<char> fixed(A.rows(), 0);
   fixed[4] = fixed[13] = 1;
   eliminateFixedDofs(fixed, &A);
-  const Eigen::MatrixXd dense = Eigen::MatrixXd(A.selfadjointView<Eigen::Upper>());
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(SparseMatrix(A.selfadjointView<Eigen::Upper>()));
   for (int i = 0; i < dense.rows(); ++i) {
     for (int dof : {4, 13}) {
       EXPECT_EQ(dense(i, dof), i == dof ? 1.0 : 0.0);

@@ -35,7 +35,8 @@ struct FemModelOptions {
   /// Rayleigh damping D = α M + β K: α [1/s], β [s].
   double rayleigh_mass_per_s = 0;
   double rayleigh_stiffness_s = 0;
-  /// Threads for assembly (0: the OpenMP default). Results are bitwise identical for any value.
+  /// Threads for assembly (0: the OpenMP default; meshes under 2048 tets always run on one).
+  /// Results are bitwise identical for any value.
   int num_threads = 0;
 };
 
