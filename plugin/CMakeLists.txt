@@ -13,6 +13,7 @@ target_include_directories(plugin PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(plugin PUBLIC jawsim::fem_disk tinyxml2::tinyxml2
                              PRIVATE $<BUILD_INTERFACE:jawsim_warnings>)
+target_compile_definitions(plugin PRIVATE JAWSIM_VERSION="${PROJECT_VERSION}")
 
 file(GLOB JAWSIM_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
 add_executable(jawsim ${JAWSIM_CLI_SOURCES})

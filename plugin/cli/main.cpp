@@ -1,2 +1,11 @@
+// The `jawsim` executable: everything lives in jawsim::plugin::cli so it can be tested.
 #include <iostream>
-int main() { std::cout << "jawsim\n"; return 0; }
+#include <string>
+#include <vector>
+
+#include "jawsim/plugin/cli/cli.h"
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  return jawsim::plugin::cli::runCli(args, std::cout, std::cerr);
+}

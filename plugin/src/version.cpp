@@ -1,1 +1,11 @@
-namespace jawsim { const char* version() { return "0.1.0"; } }
+#include "jawsim/plugin/version.h"
+
+#ifndef JAWSIM_VERSION
+#error "JAWSIM_VERSION must be defined by the build (plugin/CMakeLists.txt)"
+#endif
+
+namespace jawsim::plugin {
+
+const char* version() { return JAWSIM_VERSION; }
+
+}  // namespace jawsim::plugin

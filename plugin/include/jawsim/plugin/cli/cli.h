@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// The `jawsim` command line (docs/cli.md): subcommands `mesh`, `fem`, `version`, `help`.
+/// Lives in the library so that tests can run it in-process; plugin/cli/main.cpp only calls
+/// runCli. Exit codes: 0 success, 1 runtime failure (a run that did not converge, an I/O
+/// failure), 2 input or usage error. Errors go to `err` as one line starting "jawsim: error: ".
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace jawsim::plugin::cli {
+
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitRuntimeFailure = 1;
+inline constexpr int kExitInputError = 2;
+
+/// Runs the command line `args` (without the program name), printing to `out` and `err`.
+/// Returns the exit code; never throws.
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+
+/// The top-level help text (lists every subcommand).
+std::string usageText();
+
+}  // namespace jawsim::plugin::cli

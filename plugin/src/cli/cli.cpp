@@ -1,0 +1,266 @@
+#include "jawsim/plugin/cli/cli.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+#include <stdexcept>
+
+#include "jawsim/fem_disk/core/error.h"
+#include "jawsim/fem_disk/io/mesh_files.h"
+#include "jawsim/fem_disk/mesh/mesh_checks.h"
+#include "jawsim/fem_disk/mesh/mesh_transform.h"
+#include "jawsim/fem_disk/mesh/tetgen_mesher.h"
+#include "jawsim/fem_disk/post/mesh_quality.h"
+#include "jawsim/plugin/fem_problem/problem_runner.h"
+#include "jawsim/plugin/fem_problem/problem_xml_reader.h"
+#include "jawsim/plugin/version.h"
+#include "jawsim/plugin/xml/strict_xml.h"
+
+namespace jawsim::plugin::cli {
+
+namespace {
+
+/// A mistake in the command line itself (exit code 2, with a hint to the command's help).
+struct UsageError : std::runtime_error {
+  UsageError(const std::string& message, std::string command_name)
+      : std::runtime_error(message), command(std::move(command_name)) {}
+  std::string command;
+};
+
+const char* kMeshUsage =
+    "usage: jawsim mesh SURFACE.(obj|stl) -o OUT.(vtu|node|inp) [--max-volume V] [--min-ratio Q]\n"
+    "                   [--scale S]\n"
+    "\n"
+    "Meshes a closed, manifold triangle surface into tetrahedra with the tetgen program,\n"
+    "keeping the surface vertices as the first nodes in their input order.\n"
+    "\n"
+    "  -o, --output OUT   the tet mesh to write (.vtu, .node (+ .ele), .inp)\n"
+    "  --max-volume V     largest tet volume, in the output's length unit cubed (default: none)\n"
+    "  --min-ratio Q      radius-edge ratio bound, >= 1 (default 1.5; smaller is better-shaped)\n"
+    "  --scale S          multiply the surface's coordinates by S first (0.001: mm to m)\n";
+
+const char* kFemUsage =
+    "usage: jawsim fem PROBLEM.xml [--out DIR] [--quiet]\n"
+    "\n"
+    "Runs a standalone finite-element problem (docs/fem-problem-format.md) and writes .vtu\n"
+    "frames with a .pvd series, reactions.sto and summary.json.\n"
+    "\n"
+    "  --out DIR   output folder (default: results/<problem name>)\n"
+    "  --quiet     print only the final summary\n";
+
+/// Command-line options of one subcommand: positional arguments and --name value pairs.
+struct ParsedArgs {
+  std::vector<std::string> positional;
+  std::vector<std::pair<std::string, std::string>> options;
+  std::vector<std::string> flags;
+  bool help = false;
+
+  std::optional<std::string> option(const std::string& name) const {
+    for (const auto& [key, value] : options) {
+      if (key == name) return value;
+    }
+    return std::nullopt;
+  }
+  bool flag(const std::string& name) const {
+    for (const std::string& f : flags) {
+      if (f == name) return true;
+    }
+    return false;
+  }
+};
+
+ParsedArgs parseArgs(const std::vector<std::string>& args, const std::string& command,
+                     const std::vector<std::string>& value_options,
+                     const std::vector<std::string>& flag_options) {
+  ParsedArgs parsed;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& arg = args[i];
+    if (arg == "-h" || arg == "--help") {
+      parsed.help = true;
+      continue;
+    }
+    if (arg.size() > 1 && arg[0] == '-') {
+      std::string name = arg;
+      std::optional<std::string> inline_value;
+      if (const std::size_t equals = arg.find('='); equals != std::string::npos) {
+        name = arg.substr(0, equals);
+        inline_value = arg.substr(equals + 1);
+      }
+      if (std::find(value_options.begin(), value_options.end(), name) != value_options.end()) {
+        if (!inline_value) {
+          if (i + 1 >= args.size()) throw UsageError("option " + name + " needs a value", command);
+          inline_value = args[++i];
+        }
+        parsed.options.emplace_back(name, *inline_value);
+      } else if (std::find(flag_options.begin(), flag_options.end(), name) != flag_options.end() &&
+                 !inline_value) {
+        parsed.flags.push_back(name);
+      } else {
+        throw UsageError("unknown option '" + arg + "'", command);
+      }
+      continue;
+    }
+    parsed.positional.push_back(arg);
+  }
+  return parsed;
+}
+
+double parsePositiveOption(const ParsedArgs& parsed, const std::string& name, double default_value,
+                           const std::string& command, bool allow_zero = false) {
+  const std::optional<std::string> text = parsed.option(name);
+  if (!text) return default_value;
+  const std::optional<double> value = xml::parseFiniteDouble(*text);
+  if (!value || *value < 0 || (*value == 0 && !allow_zero)) {
+    throw UsageError(name + " is '" + *text + "'; it needs a positive number", command);
+  }
+  return *value;
+}
+
+std::string fixed(double value, int precision) {
+  std::ostringstream os;
+  os << std::setprecision(precision) << value;
+  return os.str();
+}
+
+void printQuality(std::ostream& out, const fem::TetMesh& mesh) {
+  const fem::MeshQualityReport quality = fem::calcMeshQuality(mesh);
+  out << "nodes: " << mesh.numNodes() << "\n"
+      << "tets: " << mesh.numTets() << "\n"
+      << "volume: " << fixed(quality.volume, 8) << "\n"
+      << "radius-edge ratio: min " << fixed(quality.radius_edge_ratio.min, 4) << ", mean "
+      << fixed(quality.radius_edge_ratio.mean, 4) << ", max " << fixed(quality.radius_edge_ratio.max, 4) << "\n"
+      << "dihedral angle: min " << fixed(quality.min_dihedral_deg, 4) << " deg, max "
+      << fixed(quality.max_dihedral_deg, 4) << " deg\n";
+}
+
+int runMesh(const std::vector<std::string>& args, std::ostream& out) {
+  const ParsedArgs parsed =
+      parseArgs(args, "mesh", {"-o", "--output", "--max-volume", "--min-ratio", "--scale", "--tetgen"}, {});
+  if (parsed.help) {
+    out << kMeshUsage;
+    return kExitOk;
+  }
+  if (parsed.positional.size() != 1) throw UsageError("give exactly one SURFACE file", "mesh");
+  std::optional<std::string> output = parsed.option("-o");
+  if (!output) output = parsed.option("--output");
+  if (!output) throw UsageError("give the output file with -o OUT.vtu", "mesh");
+  const double scale = parsePositiveOption(parsed, "--scale", 1.0, "mesh");
+  const double max_volume = parsePositiveOption(parsed, "--max-volume", 0.0, "mesh");
+  const double min_ratio = parsePositiveOption(parsed, "--min-ratio", 1.5, "mesh");
+  if (min_ratio < 1.0) throw UsageError("--min-ratio must be at least 1 (TetGen's bound)", "mesh");
+
+  const std::filesystem::path surface_path = parsed.positional.front();
+  const fem::TriMesh surface = fem::readSurfaceMesh(surface_path);
+  // Refuses open or non-manifold surfaces with the check's own message (exit code 2).
+  fem::requireClosedManifold(surface, surface_path.string());
+
+  fem::TetgenOptions options;
+  options.max_volume = max_volume / (scale * scale * scale);  // tetgen meshes in the input's unit
+  options.min_radius_edge_ratio = min_ratio;
+  options.preserve_surface = true;
+  if (const std::optional<std::string> tetgen = parsed.option("--tetgen")) options.executable = *tetgen;
+  fem::TetMesh mesh = fem::meshWithTetgen(surface, options, surface_path.string());
+  if (scale != 1.0) fem::scaleInPlace(scale, &mesh);
+  fem::writeTetMesh(*output, mesh);
+  out << "wrote " << *output << "\n";
+  printQuality(out, mesh);
+  return kExitOk;
+}
+
+int runFem(const std::vector<std::string>& args, std::ostream& out) {
+  const ParsedArgs parsed = parseArgs(args, "fem", {"--out"}, {"--quiet"});
+  if (parsed.help) {
+    out << kFemUsage;
+    return kExitOk;
+  }
+  if (parsed.positional.size() != 1) throw UsageError("give exactly one PROBLEM.xml", "fem");
+  const bool quiet = parsed.flag("--quiet");
+  const fem_problem::FemProblem problem = fem_problem::readFemProblemXml(parsed.positional.front());
+  fem_problem::FemRunOptions options;
+  options.output_dir = parsed.option("--out").value_or(fem_problem::defaultOutputDir(problem).string());
+  if (!quiet) {
+    options.progress = [&out](const std::string& line) { out << line << std::endl; };
+  }
+  auto printSummary = [&](const fem_problem::FemRunSummary& summary) {
+    out << "status: " << summary.status << "\n"
+        << "nodes: " << summary.num_nodes << ", tets: " << summary.num_tets << "\n"
+        << "steps: " << summary.completed_steps << " (" << summary.step_cuts << " cuts), Newton iterations: "
+        << summary.newton_iterations << "\n"
+        << "peak von Mises: " << fixed(summary.peak_von_mises_pa, 6) << " Pa, peak max principal: "
+        << fixed(summary.peak_max_principal_pa, 6) << " Pa\n";
+    for (std::size_t i = 0; i < summary.reaction_sets.size(); ++i) {
+      const Eigen::Vector3d& r = summary.final_reactions_n[i];
+      out << "reaction " << summary.reaction_sets[i] << ": (" << fixed(r.x(), 6) << ", " << fixed(r.y(), 6) << ", "
+          << fixed(r.z(), 6) << ") N\n";
+    }
+    out << "wall time: " << fixed(summary.wall_time_s, 3) << " s\n"
+        << "results: " << options.output_dir.string() << "\n";
+  };
+  try {
+    printSummary(fem_problem::runFemProblem(problem, options));
+  } catch (const fem_problem::FemRunError& error) {
+    printSummary(error.summary());
+    throw;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+std::string usageText() {
+  return std::string("jawsim ") + version() +
+         " - a simulator of the human jaw with FEM TMJ disks\n"
+         "\n"
+         "usage: jawsim COMMAND [ARGS...]\n"
+         "\n"
+         "commands:\n"
+         "  fem PROBLEM.xml [--out DIR] [--quiet]   run a standalone FE problem\n"
+         "  mesh SURFACE -o OUT [--max-volume V] [--min-ratio Q] [--scale S]\n"
+         "                                          tet-mesh a closed surface with tetgen\n"
+         "  version                                 print the version\n"
+         "  help                                    print this help\n"
+         "\n"
+         "'jawsim COMMAND --help' describes a command. Exit codes: 0 ok, 1 runtime failure,\n"
+         "2 input or usage error. See docs/cli.md.\n";
+}
+
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const std::string prefix = "jawsim: error: ";
+  try {
+    if (args.empty()) {
+      err << usageText();
+      return kExitInputError;
+    }
+    const std::string& command = args.front();
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (command == "help" || command == "--help" || command == "-h") {
+      out << usageText();
+      return kExitOk;
+    }
+    if (command == "version" || command == "--version") {
+      out << "jawsim " << version() << "\n";
+      return kExitOk;
+    }
+    if (command == "mesh") return runMesh(rest, out);
+    if (command == "fem") return runFem(rest, out);
+    err << prefix << "unknown command '" << command << "'. Run 'jawsim --help' for the commands.\n";
+    return kExitInputError;
+  } catch (const UsageError& error) {
+    err << prefix << error.what() << ". Run 'jawsim " << error.command << " --help'.\n";
+    return kExitInputError;
+  } catch (const fem::InputError& error) {
+    err << prefix << error.what() << "\n";
+    return kExitInputError;
+  } catch (const fem_problem::FemRunError& error) {
+    err << prefix << error.what() << "\n";
+    return kExitRuntimeFailure;
+  } catch (const std::exception& error) {
+    err << prefix << error.what() << "\n";
+    return kExitRuntimeFailure;
+  }
+}
+
+}  // namespace jawsim::plugin::cli
