@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Example: a 100 x 10 x 10 mm neo-Hookean cantilever, clamped at x = 0, with a 1 N tip load
+<!-- Example: a 100 x 10 x 10 mm neo-Hookean cantilever, clamped at x = 0, with a 0.01 N tip load
      shared by the nodes of the free end. Euler-Bernoulli: w = F L^3 / (3 E I) = 4 mm for
      E = 1 MPa (the coarse linear-tet mesh is stiffer than that). -->
 <fem_problem name="cantilever">
@@ -15,7 +15,7 @@
     <fixed node_set="clamp" dofs="xyz"/>
   </boundary>
   <loads>
-    <nodal_force node_set="tip" force="0 0 -1" distribution="total"/>
+    <nodal_force node_set="tip" force="0 0 -0.01" distribution="total"/>
   </loads>
   <static steps="4"/>
 </fem_problem>
