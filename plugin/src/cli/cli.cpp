@@ -132,8 +132,10 @@ void printQuality(std::ostream& out, const fem::TetMesh& mesh) {
       << "volume: " << fixed(quality.volume, 8) << "\n"
       << "radius-edge ratio: min " << fixed(quality.radius_edge_ratio.min, 4) << ", mean "
       << fixed(quality.radius_edge_ratio.mean, 4) << ", max " << fixed(quality.radius_edge_ratio.max, 4) << "\n"
-      << "dihedral angle: min " << fixed(quality.min_dihedral_deg, 4) << " deg, max "
-      << fixed(quality.max_dihedral_deg, 4) << " deg\n";
+      << "dihedral angle: min " << fixed(quality.min_dihedral_deg.min, 4) << " deg, max "
+      << fixed(quality.max_dihedral_deg.max, 4) << " deg; mean of the per-tet minimum "
+      << fixed(quality.min_dihedral_deg.mean, 4) << " deg, of the maximum " << fixed(quality.max_dihedral_deg.mean, 4)
+      << " deg\n";
 }
 
 int runMesh(const std::vector<std::string>& args, std::ostream& out) {
@@ -153,7 +155,7 @@ int runMesh(const std::vector<std::string>& args, std::ostream& out) {
   if (min_ratio < 1.0) throw UsageError("--min-ratio must be at least 1 (TetGen's bound)", "mesh");
 
   const std::filesystem::path surface_path = parsed.positional.front();
-  const fem::TriMesh surface = fem::readSurfaceMesh(surface_path);
+  const fem::TriMesh surface = fem::readSurfaceMesh(surface_path.string());
   // Refuses open or non-manifold surfaces with the check's own message (exit code 2).
   fem::requireClosedManifold(surface, surface_path.string());
 
@@ -163,8 +165,8 @@ int runMesh(const std::vector<std::string>& args, std::ostream& out) {
   options.preserve_surface = true;
   if (const std::optional<std::string> tetgen = parsed.option("--tetgen")) options.executable = *tetgen;
   fem::TetMesh mesh = fem::meshWithTetgen(surface, options, surface_path.string());
-  if (scale != 1.0) fem::scaleInPlace(scale, &mesh);
-  fem::writeTetMesh(*output, mesh);
+  if (scale != 1.0) fem::scaleInPlace(mesh, scale);
+  fem::writeTetMesh(mesh, *output);
   out << "wrote " << *output << "\n";
   printQuality(out, mesh);
   return kExitOk;

@@ -36,6 +36,10 @@ std::string formatNumber(double value, int digits = 6) {
 
 JsonValue vectorJson(const Eigen::Vector3d& v) { return JsonValue::array({v.x(), v.y(), v.z()}); }
 
+JsonValue statsJson(const fem::QualityStats& stats) {
+  return JsonValue::object().set("min", stats.min).set("mean", stats.mean).set("max", stats.max);
+}
+
 /// One run: the solution state, the result tables and the files written so far.
 class ProblemRun {
  public:
@@ -168,7 +172,10 @@ class ProblemRun {
       const Eigen::VectorXd acceleration = (state.v - last_v_before_substep_) / last_h;
       Eigen::VectorXd residual = data_.internal_force + load.external_force_n -
                                  applyMass(analysis, acceleration + model_.getOptions().rayleigh_mass_per_s * state.v);
-      if (beta > 0) residual -= beta * (data_.stiffness.selfadjointView<Eigen::Upper>() * state.v);
+      if (beta > 0) {
+        const Eigen::VectorXd stiffness_times_v = data_.stiffness.selfadjointView<Eigen::Upper>() * state.v;
+        residual -= beta * stiffness_times_v;
+      }
       const bool output_now = step % problem_.output.every_n_steps == 0 || step == steps;
       recordStep(step, t_to, load.external_force_n, step == steps, &residual, output_now);
       if (output_now) {
@@ -293,11 +300,11 @@ class ProblemRun {
     char name[64];
     std::snprintf(name, sizeof(name), "_%04d.vtu", step);
     const std::string file = problem_.name + name;
-    fem::writeVtu(options_.output_dir / file, model_.getRestMesh(), fields);
+    fem::writeVtu((options_.output_dir / file).string(), model_.getRestMesh(), fields);
     noteFile(options_.output_dir / file);
     frames_.push_back(fem::PvdFrame{t, file});
     const std::filesystem::path pvd = options_.output_dir / (problem_.name + ".pvd");
-    fem::writePvd(pvd, frames_);
+    fem::writePvd(pvd.string(), frames_);
     noteFile(pvd);
   }
 
@@ -334,12 +341,9 @@ class ProblemRun {
     json.set("final_reactions_n", reactions);
     JsonValue quality = JsonValue::object();
     quality.set("volume_m3", quality_.volume)
-        .set("radius_edge_ratio", JsonValue::object()
-                                      .set("min", quality_.radius_edge_ratio.min)
-                                      .set("max", quality_.radius_edge_ratio.max)
-                                      .set("mean", quality_.radius_edge_ratio.mean))
-        .set("min_dihedral_deg", quality_.min_dihedral_deg)
-        .set("max_dihedral_deg", quality_.max_dihedral_deg);
+        .set("radius_edge_ratio", statsJson(quality_.radius_edge_ratio))
+        .set("min_dihedral_deg", statsJson(quality_.min_dihedral_deg))
+        .set("max_dihedral_deg", statsJson(quality_.max_dihedral_deg));
     json.set("mesh_quality", quality);
     JsonValue files = JsonValue::array();
     for (const std::filesystem::path& file : summary_.files) files.push(file.filename().string());

@@ -41,11 +41,11 @@ fem::TetMesh buildProblemMesh(const MeshSpec& spec) {
     return mesh;  // generated directly in m
   }
   if (const auto* file = std::get_if<TetMeshFileSource>(&spec.source)) {
-    mesh = fem::readTetMesh(file->path);
-    fem::scaleInPlace(spec.file_length_unit_m, &mesh);
+    mesh = fem::readTetMesh(file->path.string());
+    if (spec.file_length_unit_m != 1.0) fem::scaleInPlace(mesh, spec.file_length_unit_m);
   } else {
     const auto& surface_source = std::get<SurfaceMeshSource>(spec.source);
-    const fem::TriMesh surface = fem::readSurfaceMesh(surface_source.path);
+    const fem::TriMesh surface = fem::readSurfaceMesh(surface_source.path.string());
     fem::requireClosedManifold(surface, spec.where + " (" + surface_source.path.string() + ")");
     // Mesh in the file's own unit so that tetgen sees well-scaled numbers, then convert.
     fem::TetgenOptions options;
@@ -55,7 +55,7 @@ fem::TetMesh buildProblemMesh(const MeshSpec& spec) {
     options.preserve_surface = true;
     if (!surface_source.tetgen_executable.empty()) options.executable = surface_source.tetgen_executable;
     mesh = fem::meshWithTetgen(surface, options, spec.where);
-    fem::scaleInPlace(spec.file_length_unit_m, &mesh);
+    if (spec.file_length_unit_m != 1.0) fem::scaleInPlace(mesh, spec.file_length_unit_m);
   }
   fem::requireValidTets(mesh, spec.where);
   return mesh;
@@ -107,7 +107,7 @@ std::vector<int> selectNodes(const NodeSetSpec& set, const fem::TetMesh& mesh) {
         if (std::abs(distance) <= plane->tolerance_m) selected[static_cast<std::size_t>(n)] = 1;
       }
     } else {
-      const fem::SurfaceExtraction surface = fem::extractSurface(mesh);
+      const fem::ExtractedSurface surface = fem::extractSurface(mesh);
       for (int node : surface.surface_to_node) selected[static_cast<std::size_t>(node)] = 1;
     }
   }

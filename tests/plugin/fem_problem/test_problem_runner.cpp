@@ -59,6 +59,17 @@ double lastValue(const output::StoTable& table, const std::string& column) {
   return table.rows.back()[static_cast<std::size_t>(c)];
 }
 
+struct VtuFrame {
+  jawsim::fem::TetMesh mesh;
+  jawsim::fem::VtuFields fields;
+};
+
+VtuFrame readFrame(const std::filesystem::path& path) {
+  VtuFrame frame;
+  frame.mesh = jawsim::fem::readVtu(path.string(), &frame.fields);
+  return frame;
+}
+
 /// Files in `folder` that are not among the results a run writes (temporaries, half files).
 std::vector<std::string> strayFiles(const std::filesystem::path& folder, const std::string& name) {
   std::vector<std::string> stray;
@@ -81,7 +92,7 @@ TEST(ProblemRunner, UniaxialMooneyRivlinMatchesTheClosedForm) {
 
   // Every element carries σzz = 4.21034 Pa (the reference of the issue, 6 digits) and no
   // lateral stress: the deformation is homogeneous.
-  const auto frame = jawsim::fem::readVtu(folder / "uniaxial_mooney_rivlin_0005.vtu");
+  const VtuFrame frame = readFrame(folder / "uniaxial_mooney_rivlin_0005.vtu");
   const auto& cauchy = findField(frame.fields.cell_data, "cauchy_stress");
   ASSERT_EQ(cauchy.num_components, 9);
   const std::size_t tets = cauchy.values.size() / 9;
@@ -147,7 +158,7 @@ TEST(ProblemRunner, SimpleShearPatchReproducesTheLinearFieldAndStress) {
   const std::filesystem::path folder = freshFolder("shear");
   runQuietly(problem, folder);
 
-  const auto frame = jawsim::fem::readVtu(folder / "shear_patch_0003.vtu");
+  const VtuFrame frame = readFrame(folder / "shear_patch_0003.vtu");
   const auto& displacement = findField(frame.fields.point_data, "displacement");
   int interior = 0;
   for (int n = 0; n < frame.mesh.nodes.cols(); ++n) {
@@ -196,7 +207,7 @@ TEST(ProblemRunner, ReactionsBalanceAppliedForces) {
   ASSERT_EQ(summary.reaction_sets, std::vector<std::string>{"clamp"});
   EXPECT_NEAR(summary.final_reactions_n[0].z(), 0.01, 1e-9);
   // The tip goes down, by less than the Euler-Bernoulli 4 mm (linear tets are stiff).
-  const auto frame = jawsim::fem::readVtu(folder / "cantilever_0004.vtu");
+  const VtuFrame frame = readFrame(folder / "cantilever_0004.vtu");
   const auto& u = findField(frame.fields.point_data, "displacement");
   double tip = 0;
   for (int n = 0; n < frame.mesh.nodes.cols(); ++n) {
