@@ -43,13 +43,14 @@ const char* kMeshUsage =
     "  --scale S          multiply the surface's coordinates by S first (0.001: mm to m)\n";
 
 const char* kFemUsage =
-    "usage: jawsim fem PROBLEM.xml [--out DIR] [--quiet]\n"
+    "usage: jawsim fem PROBLEM.xml [--out DIR] [--quiet] [--threads N]\n"
     "\n"
     "Runs a standalone finite-element problem (docs/fem-problem-format.md) and writes .vtu\n"
     "frames with a .pvd series, reactions.sto and summary.json.\n"
     "\n"
     "  --out DIR   output folder (default: results/<problem name>)\n"
-    "  --quiet     print only the final summary\n";
+    "  --quiet     print only the final summary\n"
+    "  --threads N assembly threads (default: the OpenMP default; results do not depend on it)\n";
 
 /// Command-line options of one subcommand: positional arguments and --name value pairs.
 struct ParsedArgs {
@@ -173,7 +174,7 @@ int runMesh(const std::vector<std::string>& args, std::ostream& out) {
 }
 
 int runFem(const std::vector<std::string>& args, std::ostream& out) {
-  const ParsedArgs parsed = parseArgs(args, "fem", {"--out"}, {"--quiet"});
+  const ParsedArgs parsed = parseArgs(args, "fem", {"--out", "--threads"}, {"--quiet"});
   if (parsed.help) {
     out << kFemUsage;
     return kExitOk;
@@ -183,6 +184,11 @@ int runFem(const std::vector<std::string>& args, std::ostream& out) {
   const fem_problem::FemProblem problem = fem_problem::readFemProblemXml(parsed.positional.front());
   fem_problem::FemRunOptions options;
   options.output_dir = parsed.option("--out").value_or(fem_problem::defaultOutputDir(problem).string());
+  if (const std::optional<std::string> threads = parsed.option("--threads")) {
+    const std::optional<int> count = xml::parseInt(*threads);
+    if (!count || *count < 1 || *count > 256) throw UsageError("--threads needs a whole number from 1 to 256", "fem");
+    options.num_threads = *count;
+  }
   if (!quiet) {
     options.progress = [&out](const std::string& line) { out << line << std::endl; };
   }
@@ -219,7 +225,8 @@ std::string usageText() {
          "usage: jawsim COMMAND [ARGS...]\n"
          "\n"
          "commands:\n"
-         "  fem PROBLEM.xml [--out DIR] [--quiet]   run a standalone FE problem\n"
+         "  fem PROBLEM.xml [--out DIR] [--quiet] [--threads N]\n"
+         "                                          run a standalone FE problem\n"
          "  mesh SURFACE -o OUT [--max-volume V] [--min-ratio Q] [--scale S]\n"
          "                                          tet-mesh a closed surface with tetgen\n"
          "  version                                 print the version\n"

@@ -158,7 +158,9 @@ class ProblemRun {
         throw StepFailure("dynamic step " + std::to_string(step) + " of " + std::to_string(steps) +
                           " (t = " + formatNumber(t_to) + " s) failed after " +
                           std::to_string(analysis.max_step_cuts) + " step cuts: " + last_failure_ +
-                          ". Fix: use a smaller time_step, or mode=\"full\"");
+                          (analysis.integrator.mode == fem::BackwardEulerMode::kFullNewton
+                               ? ". Fix: use a smaller time_step or a larger velocity_tolerance"
+                               : ". Fix: use a smaller time_step, or mode=\"full\""));
       }
       x_ = state.x;
       summary_.completed_steps = step;
@@ -386,7 +388,7 @@ FemRunSummary runFemProblem(const FemProblem& problem, const FemRunOptions& opti
   FemRunOptions resolved = options;
   if (resolved.output_dir.empty()) resolved.output_dir = defaultOutputDir(problem);
   if (resolved.progress) resolved.progress("setting up " + problem.name + " from " + problem.source_file.string());
-  PreparedFemProblem prepared = prepareFemProblem(problem);
+  PreparedFemProblem prepared = prepareFemProblem(problem, resolved.num_threads);
   ProblemRun run(problem, std::move(prepared), resolved);
   return run.run();
 }

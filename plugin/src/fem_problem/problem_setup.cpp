@@ -123,7 +123,7 @@ std::vector<int> selectNodes(const NodeSetSpec& set, const fem::TetMesh& mesh) {
   return nodes;
 }
 
-PreparedFemProblem prepareFemProblem(const FemProblem& problem) {
+PreparedFemProblem prepareFemProblem(const FemProblem& problem, int num_threads) {
   PreparedFemProblem prepared;
   fem::TetMesh mesh = buildProblemMesh(problem.mesh);
   for (const NodeSetSpec& set : problem.node_sets) {
@@ -182,8 +182,10 @@ PreparedFemProblem prepareFemProblem(const FemProblem& problem) {
     prepared.reaction_groups.push_back(std::move(group));
   }
 
+  fem::FemModelOptions options = makeModelOptions(problem.material);
+  options.num_threads = num_threads;
   prepared.model = std::make_unique<fem::FemModel>(std::move(mesh), makeProblemMaterial(problem.material),
-                                                   makeModelOptions(problem.material), problem.mesh.where);
+                                                   options, problem.mesh.where);
   return prepared;
 }
 

@@ -31,6 +31,9 @@ struct FemRunOptions {
   std::filesystem::path output_dir;  ///< created if absent
   /// Receives one human-readable line per step and per phase; may be empty.
   std::function<void(const std::string&)> progress;
+  /// Assembly threads (0: the OpenMP default). Results do not depend on it; on a loaded
+  /// machine 1 can be much faster than spinning OpenMP threads.
+  int num_threads = 0;
 };
 
 /// The key results of a run (also written to summary.json).

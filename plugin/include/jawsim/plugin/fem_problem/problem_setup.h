@@ -58,9 +58,11 @@ struct PreparedFemProblem {
 };
 
 /// Builds mesh, material and model, resolves the node sets and collects the constraints.
-/// Throws InputError for an empty node set, for a DOF that is prescribed by two conditions
-/// (naming both lines), and for any error in the mesh or the material.
-PreparedFemProblem prepareFemProblem(const FemProblem& problem);
+/// `num_threads` is the assembly's thread count (0: the OpenMP default; results are bitwise
+/// identical for any value). Throws InputError for an empty node set, for a DOF that is
+/// prescribed by two conditions (naming both lines), and for any error in the mesh or the
+/// material.
+PreparedFemProblem prepareFemProblem(const FemProblem& problem, int num_threads = 0);
 
 /// The scale factor of a load at time t: the named curve's value, or the linear ramp t/t_end.
 double evaluateLoadFactor(const FemProblem& problem, const std::string& curve, double t);
