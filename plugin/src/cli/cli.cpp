@@ -32,7 +32,7 @@ struct UsageError : std::runtime_error {
 
 const char* kMeshUsage =
     "usage: jawsim mesh SURFACE.(obj|stl) -o OUT.(vtu|node|inp) [--max-volume V] [--min-ratio Q]\n"
-    "                   [--scale S]\n"
+    "                   [--scale S] [--refine-surface] [--tetgen PROGRAM]\n"
     "\n"
     "Meshes a closed, manifold triangle surface into tetrahedra with the tetgen program,\n"
     "keeping the surface vertices as the first nodes in their input order.\n"
@@ -40,7 +40,10 @@ const char* kMeshUsage =
     "  -o, --output OUT   the tet mesh to write (.vtu, .node (+ .ele), .inp)\n"
     "  --max-volume V     largest tet volume, in the output's length unit cubed (default: none)\n"
     "  --min-ratio Q      radius-edge ratio bound, >= 1 (default 1.5; smaller is better-shaped)\n"
-    "  --scale S          multiply the surface's coordinates by S first (0.001: mm to m)\n";
+    "  --scale S          multiply the surface's coordinates by S first (0.001: mm to m)\n"
+    "  --refine-surface   let tetgen add nodes on the surface (needed to refine a coarse surface;\n"
+    "                     the input vertices stay the first nodes either way)\n"
+    "  --tetgen PROGRAM   the tetgen program to run\n";
 
 const char* kFemUsage =
     "usage: jawsim fem PROBLEM.xml [--out DIR] [--quiet] [--threads N]\n"
@@ -141,7 +144,8 @@ void printQuality(std::ostream& out, const fem::TetMesh& mesh) {
 
 int runMesh(const std::vector<std::string>& args, std::ostream& out) {
   const ParsedArgs parsed =
-      parseArgs(args, "mesh", {"-o", "--output", "--max-volume", "--min-ratio", "--scale", "--tetgen"}, {});
+      parseArgs(args, "mesh", {"-o", "--output", "--max-volume", "--min-ratio", "--scale", "--tetgen"},
+                {"--refine-surface"});
   if (parsed.help) {
     out << kMeshUsage;
     return kExitOk;
@@ -163,7 +167,7 @@ int runMesh(const std::vector<std::string>& args, std::ostream& out) {
   fem::TetgenOptions options;
   options.max_volume = max_volume / (scale * scale * scale);  // tetgen meshes in the input's unit
   options.min_radius_edge_ratio = min_ratio;
-  options.preserve_surface = true;
+  options.preserve_surface = !parsed.flag("--refine-surface");
   if (const std::optional<std::string> tetgen = parsed.option("--tetgen")) options.executable = *tetgen;
   fem::TetMesh mesh = fem::meshWithTetgen(surface, options, surface_path.string());
   if (scale != 1.0) fem::scaleInPlace(mesh, scale);

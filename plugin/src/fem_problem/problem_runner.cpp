@@ -51,6 +51,8 @@ class ProblemRun {
         data_(model_),
         start_(Clock::now()) {
     std::filesystem::create_directories(options_.output_dir);
+    // summary.json is written last: a stale one must not vouch for this run while it goes on.
+    std::filesystem::remove(options_.output_dir / "summary.json");
     summary_.status = "running";
     summary_.num_nodes = model_.numNodes();
     summary_.num_tets = model_.numElements();

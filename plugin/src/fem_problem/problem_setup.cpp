@@ -52,7 +52,7 @@ fem::TetMesh buildProblemMesh(const MeshSpec& spec) {
     const double unit3 = spec.file_length_unit_m * spec.file_length_unit_m * spec.file_length_unit_m;
     options.max_volume = surface_source.max_volume_m3 / unit3;
     options.min_radius_edge_ratio = surface_source.min_radius_edge_ratio;
-    options.preserve_surface = true;
+    options.preserve_surface = surface_source.preserve_surface;
     if (!surface_source.tetgen_executable.empty()) options.executable = surface_source.tetgen_executable;
     mesh = fem::meshWithTetgen(surface, options, spec.where);
     if (spec.file_length_unit_m != 1.0) fem::scaleInPlace(mesh, spec.file_length_unit_m);

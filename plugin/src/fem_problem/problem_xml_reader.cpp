@@ -66,12 +66,13 @@ MeshSpec readMesh(const StrictElement& mesh, Context* context) {
     source.checkAttributes({"path"});
     spec.source = TetMeshFileSource{resolvePath(source, *context)};
   } else {
-    source.checkAttributes({"path", "max_volume", "min_ratio", "tetgen"});
+    source.checkAttributes({"path", "max_volume", "min_ratio", "preserve_surface", "tetgen"});
     SurfaceMeshSource surface;
     surface.path = resolvePath(source, *context);
     surface.max_volume_m3 = source.getDouble("max_volume", 0.0) * scale * scale * scale;
     surface.min_radius_edge_ratio = source.getDouble("min_ratio", 1.5);
     surface.tetgen_executable = source.getString("tetgen", "");
+    surface.preserve_surface = source.getBool("preserve_surface", true);
     spec.source = surface;
   }
   return spec;

@@ -111,6 +111,13 @@ TEST(Cli, MeshesAClosedSurface) {
   EXPECT_NE(result.out.find("tets: "), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("radius-edge ratio"), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("volume: 1e-09"), std::string::npos) << result.out;  // 1 mm³ in m³
+  // The 12-triangle cube can only be refined when tetgen may add surface nodes.
+  const CommandResult refined = runJawsim("mesh \"" + surface.string() + "\" --max-volume 0.01 --refine-surface -o \"" +
+                                          mesh.string() + "\"");
+  EXPECT_EQ(refined.exit_code, 0) << refined.err;
+  const std::size_t at = refined.out.find("tets: ");
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GE(std::stoi(refined.out.substr(at + 6)), 100) << refined.out;
 }
 
 TEST(Cli, FemRunsAProblem) {

@@ -211,7 +211,7 @@ TEST(ProblemXmlReader, ReadsMeshFilesRelativeToTheProblem) {
   }
   std::string with_surface = text;
   with_surface.replace(with_surface.find(box), box.size(),
-                       R"(<surface path="block.obj" max_volume="0.002" min_ratio="1.4"/>)");
+                       R"(<surface path="block.obj" max_volume="0.002" min_ratio="1.4" preserve_surface="false"/>)");
   with_surface.replace(with_surface.find("length_unit=\"m\""), 15, "length_unit=\"mm\"");
   {
     std::ofstream(folder / "p.xml") << with_surface;
@@ -220,6 +220,7 @@ TEST(ProblemXmlReader, ReadsMeshFilesRelativeToTheProblem) {
     EXPECT_EQ(surface.path, folder / "block.obj");
     EXPECT_NEAR(surface.max_volume_m3, 0.002e-9, 1e-24);  // mm³ → m³
     EXPECT_DOUBLE_EQ(surface.min_radius_edge_ratio, 1.4);
+    EXPECT_FALSE(surface.preserve_surface);
   }
   std::filesystem::remove_all(folder);
 }

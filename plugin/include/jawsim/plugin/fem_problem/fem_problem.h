@@ -44,6 +44,10 @@ struct SurfaceMeshSource {
   double max_volume_m3 = 0;            ///< largest tet volume [m³]; 0: no limit
   double min_radius_edge_ratio = 1.5;  ///< TetGen's quality bound q (circumradius/shortest edge)
   std::string tetgen_executable;       ///< "" : the default found at build time
+  /// Keep the input triangles exactly (TetGen `Y`). Either way the input vertices stay nodes
+  /// 0..S−1 in their order; false lets TetGen add nodes on the surface, which a coarse
+  /// surface needs before `max_volume` and `min_ratio` can refine the interior.
+  bool preserve_surface = true;
 };
 
 struct MeshSpec {
