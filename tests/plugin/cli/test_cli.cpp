@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -24,18 +25,32 @@ std::string readText(const std::filesystem::path& path) {
   return text.str();
 }
 
-const std::filesystem::path kFolder = std::filesystem::temp_directory_path() / "jawsim_cli_test";
+// Per process, so that concurrent test runs (other builds, ctest -j) never share files.
+const std::filesystem::path kFolder =
+    std::filesystem::temp_directory_path() / ("jawsim_cli_test_" + std::to_string(::getpid()));
+
+/// Removes this process's scratch folder after the last test.
+class RemoveScratchFolder : public ::testing::Environment {
+ public:
+  void TearDown() override { std::filesystem::remove_all(kFolder); }
+};
+[[maybe_unused]] ::testing::Environment* const kScratchCleanup =
+    ::testing::AddGlobalTestEnvironment(new RemoveScratchFolder);
 
 /// Runs the built `jawsim` with `arguments` (a shell fragment), capturing stdout and stderr.
 CommandResult runJawsim(const std::string& arguments) {
   std::filesystem::create_directories(kFolder);
+  // ctest runs the tests of this file in parallel processes: one capture file pair per test.
+  const std::string test = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  const std::filesystem::path out_file = kFolder / (test + ".out.txt");
+  const std::filesystem::path err_file = kFolder / (test + ".err.txt");
   const std::string command = std::string("\"") + JAWSIM_EXECUTABLE + "\" " + arguments + " >\"" +
-                              (kFolder / "out.txt").string() + "\" 2>\"" + (kFolder / "err.txt").string() + "\"";
+                              out_file.string() + "\" 2>\"" + err_file.string() + "\"";
   const int status = std::system(command.c_str());
   CommandResult result;
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  result.out = readText(kFolder / "out.txt");
-  result.err = readText(kFolder / "err.txt");
+  result.out = readText(out_file);
+  result.err = readText(err_file);
   return result;
 }
 

@@ -3,6 +3,7 @@
 // labelled partial results, and atomic files.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -27,7 +28,7 @@ namespace {
 const std::filesystem::path kScenarios = std::filesystem::path(JAWSIM_SOURCE_DIR) / "scenarios" / "fem";
 
 std::filesystem::path freshFolder(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("jawsim_run_" + name);
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("jawsim_run_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   return folder;
@@ -327,8 +328,10 @@ TEST(ProblemRunner, EmptyNodeSetNamesTheSetAndLine) {
   std::string xml = readText(kScenarios / "uniaxial_mooney_rivlin.xml");
   xml.replace(xml.find("offset=\"1\""), 10, "offset=\"7\"");  // "top" now misses the mesh
   const fp::FemProblem problem = fp::parseFemProblemXml(xml, "miss.xml", ".");
+  const std::filesystem::path folder = freshFolder("empty_set");
   try {
-    runQuietly(problem, freshFolder("empty_set"));
+    runQuietly(problem, folder);
+    std::filesystem::remove_all(folder);
     FAIL() << "no error";
   } catch (const InputError& error) {
     const std::string message = error.what();
@@ -336,6 +339,7 @@ TEST(ProblemRunner, EmptyNodeSetNamesTheSetAndLine) {
     EXPECT_NE(message.find("node set 'top' selects no node"), std::string::npos) << message;
     EXPECT_FALSE(error.fix().empty());
   }
+  std::filesystem::remove_all(folder);
   std::string index_xml = readText(kScenarios / "uniaxial_mooney_rivlin.xml");
   index_xml.replace(index_xml.find("<plane normal=\"0 0 1\" offset=\"1\"/>"), 34, "<nodes>0 1 9999</nodes>");
   try {

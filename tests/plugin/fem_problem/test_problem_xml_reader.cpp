@@ -2,6 +2,7 @@
 // InputError naming the file, the line and the fix.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -196,7 +197,7 @@ TEST(ProblemXmlReader, ReadsLinearNeoHookeanAndDynamic) {
 
 TEST(ProblemXmlReader, ReadsMeshFilesRelativeToTheProblem) {
   const std::filesystem::path folder =
-      std::filesystem::temp_directory_path() / "jawsim_reader_mesh_paths";
+      std::filesystem::temp_directory_path() / ("jawsim_reader_mesh_paths_" + std::to_string(::getpid()));
   std::filesystem::create_directories(folder);
   std::ofstream(folder / "block.vtu") << "placeholder";
   std::ofstream(folder / "block.obj") << "placeholder";

@@ -1,6 +1,9 @@
 // .sto tables and summary.json: the layout OpenSim expects, exact round trips, atomic files.
 
 #include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <algorithm>
 
 #include <cmath>
 #include <filesystem>
@@ -20,7 +23,7 @@ namespace out = jawsim::plugin::output;
 namespace {
 
 std::filesystem::path freshFolder(const std::string& name) {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("jawsim_test_" + name);
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / ("jawsim_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(folder);
   std::filesystem::create_directories(folder);
   return folder;
