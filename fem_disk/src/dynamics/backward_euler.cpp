@@ -16,8 +16,11 @@ struct BackwardEulerIntegrator::Impl {
   std::vector<int> diagonal;   // value position of each diagonal entry
   Eigen::VectorXd lumped_mass; // per DOF [kg]
   SymmetricSolver solver;
+  double model_size;           // bounding-box diagonal [m]
 
   Impl(const FemModel& m, BackwardEulerOptions o) : model(m), options(o), data(m), system(m.getStiffnessPattern()) {
+    const Eigen::Matrix3Xd& X = m.getRestMesh().nodes;
+    model_size = (X.rowwise().maxCoeff() - X.rowwise().minCoeff()).norm();
     const SparseMatrix& pattern = m.getStiffnessPattern();
     diagonal.resize(m.numDofs());
     for (int col = 0; col < m.numDofs(); ++col) {
@@ -109,8 +112,10 @@ StepReport BackwardEulerIntegrator::step(double h, const std::vector<int>& fixed
     }
     v_new += dv;
     report.newton_iterations = iteration + 1;
-    const double scale = std::max({v_new.norm(), state->v.norm(), 1e-9});
-    if (dv.norm() <= s.options.velocity_tolerance * scale) break;
+    // Converged when the correction is small relative to the velocity, or when the position
+    // change it would make (h·Δv) is below round-off of the body's size (a body at rest).
+    const double relative = dv.norm() / std::max(v_new.norm(), state->v.norm());
+    if (relative <= s.options.velocity_tolerance || h * dv.norm() <= 1e-14 * s.model_size) break;
     if (iteration + 1 == max_iterations && s.options.mode == BackwardEulerMode::kFullNewton) {
       report.ok = false;
       report.failure = "backward Euler Newton did not converge in " + std::to_string(max_iterations) + " iterations";

@@ -262,7 +262,7 @@ TEST(ProblemRunner, DynamicStepsWriteFramesAndTables) {
     <fixed node_set="base" dofs="xyz"/>
     <prescribed node_set="lid" dof="z" displacement="-1" curve="ramp_hold"/>
   </boundary>
-  <dynamic time_step="0.005" duration="0.2" mode="full" mass="consistent" velocity_tolerance="1e-6"/>
+  <dynamic time_step="0.005" duration="0.2" mode="full" mass="consistent"/>
   <output every="10"/>
 </fem_problem>)";
   const fp::FemProblem problem = fp::parseFemProblemXml(xml, "dyn.xml", ".");
@@ -278,8 +278,6 @@ TEST(ProblemRunner, DynamicStepsWriteFramesAndTables) {
     EXPECT_TRUE(std::filesystem::exists(folder / frame)) << frame;
   }
   EXPECT_FALSE(std::filesystem::exists(folder / "dyn_0005.vtu"));
-  // (velocity_tolerance: the default 1e-10 is relative to ‖v‖, which vanishes as the block
-  // comes to rest, so full Newton could not meet it; see the closing note.)
   // Long after the ramp the damped block is at rest: the lid and base reactions balance.
   const double lid = lastValue(reactions, "lid_Fz_N");
   EXPECT_LT(lid, 0.0);

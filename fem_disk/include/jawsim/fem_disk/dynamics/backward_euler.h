@@ -22,7 +22,9 @@ struct BackwardEulerOptions {
   MassMatrixType mass = MassMatrixType::kLumped;
   BackwardEulerMode mode = BackwardEulerMode::kLinearized;
   int max_newton_iterations = 20;
-  double velocity_tolerance = 1e-10;  ///< relative ‖Δv‖/max(‖v⁺‖, h·g-scale) for full Newton
+  /// Full Newton stops when ‖Δv‖ ≤ tol·max(‖v⁺‖, ‖v‖), or when h‖Δv‖ is below 1e-14 of the
+  /// body's size (the correction no longer moves any node measurably).
+  double velocity_tolerance = 1e-10;
 };
 
 /// State of one FEM body: positions and velocities, node-major (3n + i) [m, m/s].
