@@ -28,7 +28,7 @@ const TetMesh& benchmarkMesh() {
       TriMesh surface = readObj(disk);
       scaleInPlace(surface, 1e-3);  // mm → m
       TetgenOptions options;
-      options.max_volume = 0.04e-9;  // 0.04 mm³ per tet: ~14k tets for the 523 mm³ disk
+      options.max_volume = 0.07e-9;  // 0.07 mm³ per tet: ~14k tets for the 523 mm³ disk
       options.min_radius_edge_ratio = 1.5;
       TetMesh m = meshWithTetgen(surface, options, disk);
       std::printf("benchmark mesh: %s meshed by tetgen: %d nodes, %d tets\n", disk.c_str(), m.numNodes(), m.numTets());
@@ -75,10 +75,13 @@ BENCHMARK(BM_AssembleForceAndTangent)
     ->Args({0, 1})->Args({0, 2})->Args({1, 1})->Args({1, 2})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
-// The backward-Euler system S = M/h² + K (h = 1 ms), as the coupled stepper factorises it.
+// The backward-Euler system S = M/h² + K (h = 1 ms), as the coupled stepper factorises it, at
+// the rest shape: a free body's K is only positive semi-definite, and away from equilibrium the
+// initial-stress terms make its rotation modes indefinite; M/h² regularises the rest state.
+// The numeric factorisation costs the same for any values on the pattern.
 SparseMatrix systemMatrix(const FemModel& model) {
   FemData data(model);
-  calcFemState(model, compressed(model), AssemblyOutput::kForceAndStiffness, &data);
+  calcFemState(model, model.getRestPositions(), AssemblyOutput::kForceAndStiffness, &data);
   SparseMatrix S = data.stiffness;
   const double h = 1e-3;
   for (int dof = 0; dof < model.numDofs(); ++dof) {
@@ -93,7 +96,10 @@ void BM_CholmodRefactorize(benchmark::State& state) {
   CholmodSolver solver;
   solver.analyzePattern(S);
   for (auto _ : state) {
-    if (!solver.factorize(S)) state.SkipWithError("matrix not positive definite");
+    if (!solver.factorize(S)) {
+      state.SkipWithError("matrix not positive definite");
+      break;
+    }
   }
   state.counters["dofs"] = model.numDofs();
   state.counters["nnz_L"] = static_cast<double>(solver.getFactorNonZeros());
@@ -106,7 +112,10 @@ void BM_CholmodSolve(benchmark::State& state) {
   const SparseMatrix S = systemMatrix(model);
   CholmodSolver solver;
   solver.analyzePattern(S);
-  solver.factorize(S);
+  if (!solver.factorize(S)) {
+    state.SkipWithError("matrix not positive definite");
+    return;
+  }
   const Eigen::VectorXd b = Eigen::VectorXd::Ones(model.numDofs());
   Eigen::VectorXd x;
   for (auto _ : state) {

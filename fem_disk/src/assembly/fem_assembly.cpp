@@ -70,7 +70,7 @@ void scatterElement(const FemModel& model, int e, const ElementTerms& t, Assembl
   double* values = data->stiffness.valuePtr();
   const int* local = scatter.local.data() + 78 * static_cast<size_t>(e);
   const int* dest = scatter.dest.data() + 78 * static_cast<size_t>(e);
-  const double* K = t.stiffness.data();  // column-major: entry (r, c) at c·12 + r; K is symmetric
+  const double* K = t.stiffness.data();  // upper node blocks, column-major (see ElementScatter)
   for (int k = 0; k < 78; ++k) values[dest[k]] += K[local[k]];
 }
 
@@ -98,7 +98,7 @@ void assembleElementFormulation(const FemModel& model, const Eigen::VectorXd& x,
     Matrix9d A;
     if (what == AssemblyOutput::kForceAndStiffness) {
       material.calcStressAndTangent(F, &P, &A);
-      t.stiffness = calcTetStiffness(A, G, V);
+      calcTetStiffnessUpper(A, G, V, &t.stiffness);
     } else {
       P = material.calcFirstPiolaStress(F);
     }

@@ -174,7 +174,10 @@ FemModel::FemModel(TetMesh rest_mesh, std::shared_ptr<const Material> material,
         const int R = 3 * mesh_.tets(r / 3, e) + r % 3;
         const int C = 3 * mesh_.tets(c / 3, e) + c % 3;
         if (R > C) continue;
-        scatter_.local.push_back(r * 12 + c);
+        // Element matrices are filled in their upper node blocks only (calcTetStiffnessUpper),
+        // column-major: entry (row, col) with row/3 ≤ col/3 sits at col·12 + row.
+        const bool upper_block = r / 3 <= c / 3;
+        scatter_.local.push_back(upper_block ? c * 12 + r : r * 12 + c);
         scatter_.dest.push_back(findEntry(pattern_, R, C));
       }
     }

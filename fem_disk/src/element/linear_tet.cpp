@@ -24,9 +24,10 @@ Vector12d calcTetInternalForce(const Eigen::Matrix3d& P, const Matrix43d& grad_N
   return Eigen::Map<const Vector12d>(f.data());
 }
 
-Matrix12d calcTetStiffness(const Matrix9d& A, const Matrix43d& grad_N, double V) {
+void calcTetStiffnessUpper(const Matrix9d& A, const Matrix43d& grad_N, double V, Matrix12d* K) {
   // K(3a+i, 3b+k) = V Σ_j ∇N_aj Σ_l A(i+3j, k+3l) ∇N_bl. Form AG(i+3j, 3b+k) first (9×12),
-  // then contract j: ~750 multiply-adds instead of the 2300 of Bᵀ A B with a dense B.
+  // then contract j for the blocks b ≥ a only: ~600 multiply-adds instead of the 2300 of
+  // Bᵀ A B with a dense B.
   Eigen::Matrix<double, 9, 12> AG;
   for (int b = 0; b < 4; ++b) {
     for (int k = 0; k < 3; ++k) {
@@ -34,12 +35,21 @@ Matrix12d calcTetStiffness(const Matrix9d& A, const Matrix43d& grad_N, double V)
                           A.col(k + 6) * grad_N(b, 2);
     }
   }
-  Matrix12d K;
   for (int a = 0; a < 4; ++a) {
     const double g0 = V * grad_N(a, 0), g1 = V * grad_N(a, 1), g2 = V * grad_N(a, 2);
+    const int columns = 12 - 3 * a;
     for (int i = 0; i < 3; ++i) {
-      K.row(3 * a + i) = g0 * AG.row(i) + g1 * AG.row(i + 3) + g2 * AG.row(i + 6);
+      K->row(3 * a + i).tail(columns) =
+          g0 * AG.row(i).tail(columns) + g1 * AG.row(i + 3).tail(columns) + g2 * AG.row(i + 6).tail(columns);
     }
+  }
+}
+
+Matrix12d calcTetStiffness(const Matrix9d& A, const Matrix43d& grad_N, double V) {
+  Matrix12d K;
+  calcTetStiffnessUpper(A, grad_N, V, &K);
+  for (int a = 1; a < 4; ++a) {
+    for (int b = 0; b < a; ++b) K.block<3, 3>(3 * a, 3 * b) = K.block<3, 3>(3 * b, 3 * a).transpose();
   }
   return K;
 }

@@ -71,7 +71,7 @@ class FemModel {
 
   // Assembly tables (used by fem_disk's assembly; flat, per element / per colour).
   struct ElementScatter {
-    std::vector<int> local;  ///< [78·E] index r·12 + c of the element-matrix entry.
+    std::vector<int> local;  ///< [78·E] column-major index of the entry in the upper node blocks.
     std::vector<int> dest;   ///< [78·E] position in the value array of the global matrix.
   };
   const ElementScatter& getElementScatter() const { return scatter_; }
