@@ -8,7 +8,7 @@ target_include_directories(fem_disk PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(fem_disk
   PUBLIC Eigen3::Eigen SuiteSparse::CHOLMOD SuiteSparse::UMFPACK
-  PRIVATE $<BUILD_INTERFACE:jawsim_warnings>)
+  PRIVATE $<BUILD_INTERFACE:jawsim_warnings> ${CMAKE_DL_LIBS})
 if(JAWSIM_USE_OPENMP)
   target_link_libraries(fem_disk PUBLIC OpenMP::OpenMP_CXX)
   target_compile_definitions(fem_disk PUBLIC JAWSIM_HAVE_OPENMP=1)

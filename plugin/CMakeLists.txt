@@ -1,8 +1,5 @@
 # jawsim::plugin and the `jawsim` executable.
 find_package(tinyxml2 REQUIRED)
-# Simbody and urdfdom are needed by the musculoskeletal layers; found here so the build is ready.
-find_package(Simbody 3.7 QUIET)
-find_package(urdfdom QUIET)
 
 file(GLOB_RECURSE JAWSIM_PLUGIN_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 add_library(plugin ${JAWSIM_PLUGIN_SOURCES})

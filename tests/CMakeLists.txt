@@ -15,3 +15,9 @@ endif()
 if(TARGET jawsim_simbody)
   jawsim_add_tests_in(cmake LIBS jawsim_simbody LABELS toolchain)
 endif()
+if(JAWSIM_BUILD_PLUGIN)
+  add_test(NAME PackageConfig.FindPackageFromAnotherProject
+           COMMAND "${CMAKE_COMMAND}" -DBUILD_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+                   -DWORK_DIR=${PROJECT_BINARY_DIR}/package-check -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/check_package.cmake)
+  set_tests_properties(PackageConfig.FindPackageFromAnotherProject PROPERTIES LABELS packaging TIMEOUT 600)
+endif()

@@ -1,5 +1,9 @@
 #include "jawsim/fem_disk/solver/cholmod_solver.h"
 
+#include <dlfcn.h>
+
+#include <cstdlib>
+#include <mutex>
 #include <stdexcept>
 
 #include <cholmod.h>
@@ -7,6 +11,23 @@
 #include "jawsim/fem_disk/core/error.h"
 
 namespace jawsim::fem {
+namespace {
+
+// OpenBLAS's own threads make CHOLMOD slower, not faster, on FEM systems of this size (≈10k
+// DOF) with 2 cores: the supernodes are small, and the threads spin on futexes (measured:
+// the disk demo ran 3.5× slower with 2 OpenBLAS threads on this machine). jawsim parallelises
+// over elements and disks instead, so it asks the BLAS for one thread, unless the user set
+// OPENBLAS_NUM_THREADS. Found at run time: the BLAS behind libblas.so.3 may not be OpenBLAS.
+void useSingleThreadedBlas() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    if (std::getenv("OPENBLAS_NUM_THREADS") != nullptr) return;
+    using SetThreads = void (*)(int);
+    if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
+  });
+}
+
+}  // namespace
 
 struct CholmodSolver::Impl {
   cholmod_common common;
@@ -17,6 +38,7 @@ struct CholmodSolver::Impl {
   int failed_column = -1;
 
   Impl() {
+    useSingleThreadedBlas();
     cholmod_start(&common);
     common.print = 0;
     common.error_handler = nullptr;  // errors are reported through common.status

@@ -11,6 +11,7 @@
 #include "jawsim/fem_disk/mesh/mesh_checks.h"
 #include "jawsim/fem_disk/mesh/surface_extraction.h"
 #include "jawsim/fem_disk/mesh/tetgen_mesher.h"
+#include "jawsim/fem_disk/post/mesh_quality.h"
 
 namespace jawsim::fem {
 namespace {
@@ -65,6 +66,22 @@ TEST_P(RealDisk, TetgenMeshKeepsTheSurfaceAndItsVertexOrder) {
             << " nodes (" << run.num_added_nodes << " added), " << mesh.numTets()
             << " tets, volume " << tet_volume << " mm^3\n";
   requireValidTets(mesh, path_);
+  // Quality as the paper reports it (Sagl et al. 2019: mean radius-edge 2.25 / 1.85, mean
+  // maximum dihedral 113° / 110.9° for their left / right disks).
+  const MeshQualityReport quality = calcMeshQuality(mesh);
+  std::cout << GetParam().file << ": radius-edge ratio mean " << quality.radius_edge_ratio.mean << " (max "
+            << quality.radius_edge_ratio.max << "), dihedral min " << quality.min_dihedral_deg.min
+            << "°, mean max dihedral " << quality.max_dihedral_deg.mean << "° (max " << quality.max_dihedral_deg.max
+            << "°)\n";
+  RecordProperty("mean_radius_edge_ratio", std::to_string(quality.radius_edge_ratio.mean));
+  RecordProperty("mean_max_dihedral_deg", std::to_string(quality.max_dihedral_deg.mean));
+  EXPECT_EQ(quality.tets, mesh.numTets());
+  EXPECT_EQ(quality.non_positive_volume_tets, 0);
+  EXPECT_LT(quality.radius_edge_ratio.mean, 2.0);  // tetgen's -q2 bound (surface tets may exceed it)
+  EXPECT_GT(quality.radius_edge_ratio.mean, 0.612);  // no tet beats the regular one (√6/4)
+  EXPECT_GT(quality.min_dihedral_deg.min, 0.0);
+  EXPECT_LT(quality.max_dihedral_deg.max, 180.0);
+  EXPECT_NEAR(quality.volume, tet_volume, 1e-9 * tet_volume);
   EXPECT_GT(mesh.numTets(), surface.numTriangles());
   EXPECT_NEAR(tet_volume, calcSignedVolume(surface), 1e-9 * tet_volume);
   EXPECT_EQ(mesh.nodes.leftCols(surface.numVertices()), surface.vertices)
