@@ -17,6 +17,7 @@ struct BackwardEulerIntegrator::Impl {
   Eigen::VectorXd lumped_mass; // per DOF [kg]
   SymmetricSolver solver;
   double model_size;           // bounding-box diagonal [m]
+  SparseMatrix damping_stiffness;  // K at the step's predictor, for D = αM + βK
 
   Impl(const FemModel& m, BackwardEulerOptions o) : model(m), options(o), data(m), system(m.getStiffnessPattern()) {
     const Eigen::Matrix3Xd& X = m.getRestMesh().nodes;
@@ -36,18 +37,15 @@ struct BackwardEulerIntegrator::Impl {
     if (options.mass == MassMatrixType::kLumped) return lumped_mass.cwiseProduct(v);
     return model.getConsistentMass().selfadjointView<Eigen::Upper>() * v;
   }
-  // y = K v with the stiffness of the last assembly.
-  Eigen::VectorXd applyStiffness(const Eigen::VectorXd& v) const {
-    return data.stiffness.selfadjointView<Eigen::Upper>() * v;
-  }
-
   void formSystem(double h) {
     const FemModelOptions& fo = model.getOptions();
     const double mass_factor = 1 + h * fo.rayleigh_mass_per_s;
-    const double stiffness_factor = h * fo.rayleigh_stiffness_s + h * h;
     const Eigen::Index nnz = system.nonZeros();
     Eigen::Map<Eigen::VectorXd> S(system.valuePtr(), nnz);
-    S = stiffness_factor * Eigen::Map<const Eigen::VectorXd>(data.stiffness.valuePtr(), nnz);
+    S = (h * h) * Eigen::Map<const Eigen::VectorXd>(data.stiffness.valuePtr(), nnz);
+    if (fo.rayleigh_stiffness_s > 0) {
+      S += (h * fo.rayleigh_stiffness_s) * Eigen::Map<const Eigen::VectorXd>(damping_stiffness.valuePtr(), nnz);
+    }
     if (options.mass == MassMatrixType::kLumped) {
       for (int dof = 0; dof < model.numDofs(); ++dof) S[diagonal[dof]] += mass_factor * lumped_mass[dof];
     } else {
@@ -98,7 +96,14 @@ StepReport BackwardEulerIntegrator::step(double h, const std::vector<int>& fixed
     // R(v⁺) = M(v⁺ − v) − h [f_ext + f_int(x + h v⁺) − (αM + βK) v⁺];  ∂R/∂v⁺ ≈ S.
     const Eigen::VectorXd M_vnew = s.applyMass(v_new);
     Eigen::VectorXd residual = M_vnew - M_v - h * s.data.internal_force + h * alpha * M_vnew;
-    if (beta > 0) residual += h * beta * s.applyStiffness(v_new);
+    // Stiffness-proportional damping uses the tangent of the step's first iterate (the
+    // predictor x + h v), held for the whole step: the damping force is then linear in v⁺
+    // and the Newton matrix below is its exact Jacobian.
+    if (beta > 0) {
+      if (iteration == 0) s.damping_stiffness = s.data.stiffness;
+      const Eigen::VectorXd damping_force = s.damping_stiffness.selfadjointView<Eigen::Upper>() * v_new;
+      residual += (h * beta) * damping_force;
+    }
     if (has_force) residual -= h * external_force;
     for (int i = 0; i < n; ++i) if (is_fixed[i]) residual[i] = 0;
     s.formSystem(h);

@@ -136,5 +136,63 @@ TEST(BackwardEuler, PrescribedVelocitiesAreImposed) {
   EXPECT_NEAR(s.x[2] - model.getRestPositions()[2], -0.02 * 10e-3, 1e-15);
 }
 
+FemModel dampedBlock(double alpha_per_s, double beta_s) {
+  FemModelOptions options;
+  options.density_kg_per_m3 = 1150;
+  options.rayleigh_mass_per_s = alpha_per_s;
+  options.rayleigh_stiffness_s = beta_s;
+  auto material = std::make_shared<MooneyRivlinMaterial>(9e5, 9e2, VolumetricEnergy(VolumetricLaw::kQuadratic, 9e7));
+  return FemModel(makeBoxTetMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d(6e-3, 4e-3, 2e-3), Eigen::Vector3i(3, 2, 2)),
+                  material, options, "damped block");
+}
+
+TEST(BackwardEuler, MassProportionalDampingDecaysATranslationInClosedForm) {
+  // A rigid translation has no internal force, so backward Euler with D = αM gives
+  // v⁺ = v / (1 + hα) exactly, step after step.
+  const double alpha = 40, h = 1e-3;
+  const FemModel model = dampedBlock(alpha, 0);
+  for (auto mass : {MassMatrixType::kLumped, MassMatrixType::kConsistent}) {
+    BackwardEulerOptions options;
+    options.mass = mass;
+    BackwardEulerIntegrator be(model, options);
+    FemBodyState s{model.getRestPositions(), Eigen::VectorXd::Zero(model.numDofs())};
+    for (int n = 0; n < model.numNodes(); ++n) s.v.segment<3>(3 * n) = Eigen::Vector3d(0.2, -0.1, 0.05);
+    for (int k = 1; k <= 20; ++k) {
+      ASSERT_TRUE(be.step(h, {}, {}, {}, &s).ok);
+      const double expected = 0.2 / std::pow(1 + h * alpha, k);
+      for (int n = 0; n < model.numNodes(); ++n) EXPECT_NEAR(s.v[3 * n], expected, 1e-12) << "step " << k;
+    }
+  }
+}
+
+TEST(BackwardEuler, StiffnessProportionalDampingEntersTheImplicitEquation) {
+  // Full Newton with D = βK(x + h v), the stiffness at the step's predictor:
+  // M (v⁺ − v) = h [f_int(x⁺) − β K(x + h v) v⁺].
+  const double beta = 2e-3, h = 2e-4;
+  const FemModel model = dampedBlock(0, beta);
+  BackwardEulerOptions options;
+  options.mode = BackwardEulerMode::kFullNewton;
+  BackwardEulerIntegrator be(model, options);
+  FemBodyState s = initialState(model);
+  for (int n = 0; n < model.numNodes(); ++n) s.x[3 * n] *= 1.1;
+  const FemBodyState before = s;
+  ASSERT_TRUE(be.step(h, {}, {}, {}, &s).ok);
+  FemData data(model), predictor(model);
+  calcFemState(model, s.x, AssemblyOutput::kForce, &data);
+  calcFemState(model, before.x + h * before.v, AssemblyOutput::kForceAndStiffness, &predictor);
+  Eigen::VectorXd lumped(model.numDofs());
+  for (int n = 0; n < model.numNodes(); ++n) lumped.segment<3>(3 * n).setConstant(model.getLumpedMass()[n]);
+  const Eigen::VectorXd lhs = lumped.cwiseProduct(s.v - before.v);
+  const Eigen::VectorXd damping = predictor.stiffness.selfadjointView<Eigen::Upper>() * s.v;
+  const Eigen::VectorXd rhs = h * (data.internal_force - beta * damping);
+  EXPECT_LT((lhs - rhs).norm(), 1e-7 * lhs.norm());
+  // β damping removes energy from the deformation: compare with the undamped step.
+  const FemModel undamped = dampedBlock(0, 0);
+  BackwardEulerIntegrator be0(undamped, options);
+  FemBodyState s0 = before;
+  ASSERT_TRUE(be0.step(h, {}, {}, {}, &s0).ok);
+  EXPECT_LT(be.calcKineticEnergy(s.v), be0.calcKineticEnergy(s0.v));
+}
+
 }  // namespace
 }  // namespace jawsim::fem

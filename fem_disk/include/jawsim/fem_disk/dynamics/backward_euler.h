@@ -3,7 +3,9 @@
 /// Implicit (backward) Euler for M v̇ + D v + f_int(x) = f_ext, ẋ = v, on one FemModel:
 ///   M (v⁺ − v) = h [f_ext − f_int(x + h v⁺) − D v⁺],   x⁺ = x + h v⁺.
 /// "Linearised" takes one Newton step from v⁺ = v (ArtiSynth's ConstrainedBackwardEuler); "full"
-/// iterates to convergence. The matrix is M + h D + h² K.
+/// iterates to convergence. The matrix is M + h D + h² K. Rayleigh damping D = αM + βK uses
+/// the stiffness at the step's first iterate (x + h v), held over the step, so that the
+/// damping force is linear in v⁺ and full Newton converges quadratically.
 
 #include <memory>
 #include <string>
