@@ -12,8 +12,10 @@ function(jawsim_add_test)
     JAWSIM_SHARED_DIR="${JAWSIM_SHARED_DIR}"
     JAWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     JAWSIM_TETGEN_EXECUTABLE="${JAWSIM_TETGEN_EXECUTABLE}")
+  # ctest -j2 runs two tests at once on two cores: one OpenMP thread each, unless a test asks
+  # for threads explicitly (the determinism test does), so no test spins against another.
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600)
+    PROPERTIES LABELS "${T_LABELS}" TIMEOUT 600 ENVIRONMENT "OMP_NUM_THREADS=1")
 endfunction()
 
 # jawsim_add_tests_in(DIR LIBS ... [LABELS ...]): one test executable per test_*.cpp in DIR
