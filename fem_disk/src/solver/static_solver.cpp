@@ -43,6 +43,12 @@ NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& loa
   SymmetricSolver solver;
   Eigen::VectorXd dx;
   double force_scale = f_ext.norm();
+  // FEBio convergence test state: ‖R_0‖², |u_0·R_0|, the last step and the step's increment U.
+  double febio_r0_sq = 0;
+  double febio_e0 = 0;
+  double last_alpha = 0;
+  Eigen::VectorXd last_dx;
+  Eigen::VectorXd step_increment = Eigen::VectorXd::Zero(n);
   for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
     calcFemState(model, *x, AssemblyOutput::kForceAndStiffness, &data);
     if (data.first_invalid_element >= 0) {
@@ -55,10 +61,28 @@ NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& loa
     double reaction = 0;
     for (int i = 0; i < n; ++i) if (is_fixed[i]) reaction += data.internal_force[i] * data.internal_force[i];
     force_scale = std::max(force_scale, std::sqrt(reaction));
-    const bool residual_small = report.residual_norm_n <= options.force_tolerance * force_scale ||
-                                report.residual_norm_n == 0;
-    const bool step_small = iteration > 0 && report.step_norm_m <= options.displacement_tolerance * model_size;
-    if (residual_small || step_small) {
+    bool converged = false;
+    if (options.test == ConvergenceTest::kJawsim) {
+      const bool residual_small = report.residual_norm_n <= options.force_tolerance * force_scale ||
+                                  report.residual_norm_n == 0;
+      const bool step_small = iteration > 0 && report.step_norm_m <= options.displacement_tolerance * model_size;
+      converged = residual_small || step_small;
+    } else {
+      const FebioTolerances& tol = options.febio;
+      const double r_sq = r.squaredNorm();
+      if (iteration == 0) febio_r0_sq = r_sq;
+      if (r_sq < tol.min_residual) {
+        converged = true;
+      } else if (iteration > 0) {
+        const double step_sq = report.step_norm_m * report.step_norm_m;
+        const double energy = std::abs(last_alpha * last_dx.dot(r));
+        const bool r_ok = !(tol.rtol > 0) || r_sq <= tol.rtol * febio_r0_sq;
+        const bool d_ok = !(tol.dtol > 0) || step_sq <= tol.dtol * tol.dtol * step_increment.squaredNorm();
+        const bool e_ok = !(tol.etol > 0) || energy <= tol.etol * febio_e0;
+        converged = r_ok && d_ok && e_ok;
+      }
+    }
+    if (converged) {
       report.converged = true;
       report.iterations = iteration;
       report.indefinite_fallbacks = solver.getIndefiniteFallbacks();
@@ -73,6 +97,7 @@ NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& loa
       report.failure = std::string("linear solve failed: ") + e.what();
       return report;
     }
+    if (iteration == 0) febio_e0 = std::abs(dx.dot(r));
     // Backtracking on the potential Π (whose gradient is −r) where Δx descends, else on ‖r‖.
     const double pi0 = calcPotential(data, f_ext, *x);
     const double slope = -r.dot(dx);
@@ -101,6 +126,11 @@ NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& loa
     report.line_search_cuts += halvings;
     *x += alpha * dx;
     report.step_norm_m = alpha * dx.norm();
+    if (options.test == ConvergenceTest::kFebio) {
+      step_increment += alpha * dx;
+      last_alpha = alpha;
+      last_dx = dx;
+    }
     report.iterations = iteration + 1;
   }
   report.indefinite_fallbacks = solver.getIndefiniteFallbacks();

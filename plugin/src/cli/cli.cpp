@@ -14,6 +14,7 @@
 #include "jawsim/fem_disk/mesh/mesh_transform.h"
 #include "jawsim/fem_disk/mesh/tetgen_mesher.h"
 #include "jawsim/fem_disk/post/mesh_quality.h"
+#include "jawsim/plugin/fem_problem/feb_reader.h"
 #include "jawsim/plugin/fem_problem/problem_runner.h"
 #include "jawsim/plugin/fem_problem/problem_xml_reader.h"
 #include "jawsim/plugin/version.h"
@@ -46,10 +47,12 @@ const char* kMeshUsage =
     "  --tetgen PROGRAM   the tetgen program to run\n";
 
 const char* kFemUsage =
-    "usage: jawsim fem PROBLEM.xml [--out DIR] [--quiet] [--threads N]\n"
+    "usage: jawsim fem PROBLEM.(xml|feb) [--out DIR] [--quiet] [--threads N]\n"
     "\n"
-    "Runs a standalone finite-element problem (docs/fem-problem-format.md) and writes .vtu\n"
-    "frames with a .pvd series, reactions.sto and summary.json.\n"
+    "Runs a standalone finite-element problem and writes .vtu frames with a .pvd series,\n"
+    "reactions.sto and summary.json. PROBLEM is jawsim's XML (<fem_problem> root,\n"
+    "docs/fem-problem-format.md) or an FEBio 4.0 .feb file (<febio_spec> root,\n"
+    "docs/febio-format.md), which also writes its <logfile> tables in FEBio's layout.\n"
     "\n"
     "  --out DIR   output folder (default: results/<problem name>)\n"
     "  --quiet     print only the final summary\n"
@@ -183,9 +186,14 @@ int runFem(const std::vector<std::string>& args, std::ostream& out) {
     out << kFemUsage;
     return kExitOk;
   }
-  if (parsed.positional.size() != 1) throw UsageError("give exactly one PROBLEM.xml", "fem");
+  if (parsed.positional.size() != 1) throw UsageError("give exactly one PROBLEM.xml or PROBLEM.feb", "fem");
   const bool quiet = parsed.flag("--quiet");
-  const fem_problem::FemProblem problem = fem_problem::readFemProblemXml(parsed.positional.front());
+  // The root element decides the format: <febio_spec> is FEBio's, anything else jawsim's
+  // (whose reader names the expected <fem_problem> root).
+  const std::filesystem::path problem_path = parsed.positional.front();
+  const fem_problem::FemProblem problem = fem_problem::isFebFile(problem_path)
+                                              ? fem_problem::readFebProblem(problem_path)
+                                              : fem_problem::readFemProblemXml(problem_path);
   fem_problem::FemRunOptions options;
   options.output_dir = parsed.option("--out").value_or(fem_problem::defaultOutputDir(problem).string());
   if (const std::optional<std::string> threads = parsed.option("--threads")) {
@@ -229,8 +237,8 @@ std::string usageText() {
          "usage: jawsim COMMAND [ARGS...]\n"
          "\n"
          "commands:\n"
-         "  fem PROBLEM.xml [--out DIR] [--quiet] [--threads N]\n"
-         "                                          run a standalone FE problem\n"
+         "  fem PROBLEM.(xml|feb) [--out DIR] [--quiet] [--threads N]\n"
+         "                                          run a standalone FE problem (jawsim or FEBio)\n"
          "  mesh SURFACE -o OUT [--max-volume V] [--min-ratio Q] [--scale S]\n"
          "                                          tet-mesh a closed surface with tetgen\n"
          "  version                                 print the version\n"

@@ -170,6 +170,10 @@ void requireCurve(const FemProblem& problem, const Item& item) {
 
 }  // namespace
 
+bool isNodeQuantity(LogQuantity quantity) {
+  return static_cast<int>(quantity) <= static_cast<int>(LogQuantity::kRz);
+}
+
 double LoadCurve::evaluate(double t) const {
   JAWSIM_ASSERT(!times_s.empty() && times_s.size() == values.size());
   if (t <= times_s.front()) return values.front();
@@ -247,6 +251,15 @@ void validateFemProblem(const FemProblem& problem) {
     JAWSIM_THROW_UNLESS(statics->newton.max_iterations >= 1, where,
                         "max_iterations is " + std::to_string(statics->newton.max_iterations),
                         "give max_iterations ≥ 1");
+    const fem::FebioTolerances& febio = statics->newton.febio;
+    requireNonNegative(febio.dtol, where, "dtol", "give dtol ≥ 0 (0 turns the test off)");
+    requireNonNegative(febio.etol, where, "etol", "give etol ≥ 0 (0 turns the test off)");
+    requireNonNegative(febio.rtol, where, "rtol", "give rtol ≥ 0 (0 turns the test off)");
+    requireNonNegative(febio.min_residual, where, "min_residual", "give min_residual ≥ 0");
+    JAWSIM_THROW_UNLESS(statics->newton.test != fem::ConvergenceTest::kFebio ||
+                            febio.dtol > 0 || febio.etol > 0 || febio.rtol > 0,
+                        where, "dtol, etol and rtol are all 0: no convergence test is left",
+                        "give at least one of dtol, etol, rtol > 0");
     requirePositive(statics->newton.force_tolerance, where, "force_tolerance", "give a tolerance > 0");
     requirePositive(statics->newton.displacement_tolerance, where, "displacement_tolerance",
                     "give a tolerance > 0");
@@ -265,6 +278,26 @@ void validateFemProblem(const FemProblem& problem) {
                     "give a tolerance > 0");
     JAWSIM_THROW_UNLESS(dynamics.max_step_cuts >= 0, where, "max_step_cuts is negative",
                         "give max_step_cuts ≥ 0");
+  }
+  names.clear();
+  for (const DataLogRequest& log : problem.data_logs) {
+    JAWSIM_THROW_UNLESS(!log.quantities.empty(), log.where, "the data log lists no quantity",
+                        "give data=\"ux;uy;uz\" or similar");
+    for (LogQuantity quantity : log.quantities) {
+      JAWSIM_THROW_UNLESS(isNodeQuantity(quantity) == log.node_data, log.where,
+                          "the data log mixes node and element quantities",
+                          "use node_data for ux..Rz and element_data for sx..s3, J");
+    }
+    JAWSIM_THROW_UNLESS(!log.file.empty() && log.file.is_relative(), log.where,
+                        "the log file name '" + log.file.string() + "' is empty or absolute",
+                        "give a file name relative to the output folder");
+    JAWSIM_THROW_UNLESS(names.insert(log.file.lexically_normal().string()).second, log.where,
+                        "the log file '" + log.file.string() + "' is written by two data logs",
+                        "give each node_data / element_data its own file");
+    if (!log.node_set.empty() && problem.findNodeSet(log.node_set) == nullptr) {
+      throw InputError(log.where, "node set '" + log.node_set + "' is not defined",
+                       "define it as a <NodeSet> or leave node_set out for all nodes");
+    }
   }
   JAWSIM_THROW_UNLESS(problem.output.every_n_steps >= 1, problem.output.where,
                       "every is " + std::to_string(problem.output.every_n_steps), "give every ≥ 1");

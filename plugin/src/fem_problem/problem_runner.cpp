@@ -16,6 +16,7 @@
 #include "jawsim/fem_disk/post/nodal_average.h"
 #include "jawsim/fem_disk/post/stress_measures.h"
 #include "jawsim/fem_disk/solver/static_solver.h"
+#include "jawsim/plugin/fem_problem/data_log_writer.h"
 #include "jawsim/plugin/fem_problem/problem_setup.h"
 #include "jawsim/plugin/output/json_writer.h"
 #include "jawsim/plugin/output/sto_writer.h"
@@ -65,12 +66,20 @@ class ProblemRun {
     }
     for (const char* axis : {"x", "y", "z"}) reactions_.column_labels.push_back(std::string("applied_F") + axis + "_N");
 
+    if (!problem_.data_logs.empty()) {
+      data_logs_.emplace(problem_, prepared_, options_.output_dir);
+      for (const DataLogRequest& log : problem_.data_logs) {
+        // A stale log from an earlier run must not pass for this one's.
+        std::filesystem::remove(options_.output_dir / log.file);
+      }
+    }
     quality_ = fem::calcMeshQuality(model_.getRestMesh());
     x_ = model_.getRestPositions();
     v_ = Eigen::VectorXd::Zero(model_.numDofs());
   }
 
   FemRunSummary run() {
+    for (const std::string& note : problem_.notes) say("note: " + note);
     say("mesh: " + std::to_string(summary_.num_nodes) + " nodes, " + std::to_string(summary_.num_tets) +
         " tets, volume " + formatNumber(quality_.volume) + " m^3; material " + model_.getMaterial().getName());
     recordStep(0, 0.0, Eigen::VectorXd::Zero(model_.numDofs()), /*force_output=*/true);
@@ -261,6 +270,8 @@ class ProblemRun {
     summary_.peak_max_principal_pa =
         std::max(summary_.peak_max_principal_pa, max_principal.size() > 0 ? max_principal.maxCoeff() : 0.0);
 
+    if (data_logs_) writeDataLogs(step, t, stresses, residual);
+
     const bool write_frame = problem_.output.write_vtu &&
                              (output_now.value_or(step % problem_.output.every_n_steps == 0) || is_last || step == 0);
     if (write_frame) {
@@ -269,6 +280,31 @@ class ProblemRun {
     const std::filesystem::path sto = options_.output_dir / "reactions.sto";
     output::writeStoFile(sto, reactions_);
     noteFile(sto);
+  }
+
+  /// Appends this step to every FEBio logfile table. Reactions: −residual on constrained DOFs.
+  void writeDataLogs(int step, double t, const std::vector<Eigen::Matrix3d>& stresses,
+                     const Eigen::VectorXd* residual) {
+    Eigen::VectorXd reactions = Eigen::VectorXd::Zero(model_.numDofs());
+    if (residual != nullptr) {
+      for (const ConstrainedDof& constrained : prepared_.constraints) {
+        reactions[constrained.dof] = -(*residual)[constrained.dof];
+      }
+    }
+    Eigen::VectorXd element_J;
+    if (data_logs_->needsElementData()) {
+      calcFemState(model_, x_, fem::AssemblyOutput::kEnergy, &data_);
+      element_J = data_.element_J;
+    }
+    DataLogSample sample;
+    sample.step = step;
+    sample.time_s = t;
+    sample.positions = &x_;
+    sample.reactions = &reactions;
+    sample.cauchy_stress = &stresses;
+    sample.element_J = &element_J;
+    data_logs_->record(sample);
+    for (const std::filesystem::path& file : data_logs_->files()) noteFile(file);
   }
 
   void writeFrame(int step, double t, const std::vector<Eigen::Matrix3d>& stresses,
@@ -349,6 +385,9 @@ class ProblemRun {
         .set("min_dihedral_deg", statsJson(quality_.min_dihedral_deg))
         .set("max_dihedral_deg", statsJson(quality_.max_dihedral_deg));
     json.set("mesh_quality", quality);
+    JsonValue notes = JsonValue::array();
+    for (const std::string& note : problem_.notes) notes.push(note);
+    json.set("notes", notes);
     JsonValue files = JsonValue::array();
     for (const std::filesystem::path& file : summary_.files) files.push(file.filename().string());
     json.set("files", files);
@@ -373,6 +412,7 @@ class ProblemRun {
   Eigen::VectorXd x_, v_;
   Eigen::VectorXd last_v_before_substep_;
   output::StoTable reactions_;
+  std::optional<DataLogWriter> data_logs_;
   std::vector<fem::PvdFrame> frames_;
   FemRunSummary summary_;
   std::string failure_;

@@ -40,7 +40,9 @@ fem::TetMesh buildProblemMesh(const MeshSpec& spec) {
     mesh = fem::makeBoxTetMesh(box->lower_m, box->upper_m, box->divisions);
     return mesh;  // generated directly in m
   }
-  if (const auto* file = std::get_if<TetMeshFileSource>(&spec.source)) {
+  if (const auto* inline_mesh = std::get_if<InlineMeshSource>(&spec.source)) {
+    mesh = inline_mesh->mesh;  // already in m; the reader checked the ids
+  } else if (const auto* file = std::get_if<TetMeshFileSource>(&spec.source)) {
     mesh = fem::readTetMesh(file->path.string());
     if (spec.file_length_unit_m != 1.0) fem::scaleInPlace(mesh, spec.file_length_unit_m);
   } else {

@@ -251,7 +251,7 @@ StaticAnalysis readStatic(const StrictElement& element) {
   analysis.max_step_cuts = element.getInt("max_step_cuts", analysis.max_step_cuts);
   if (std::optional<StrictElement> newton = element.optionalChild("newton")) {
     newton->checkAttributes({"max_iterations", "force_tolerance", "displacement_tolerance",
-                             "line_search"});
+                             "line_search", "criterion", "dtol", "etol", "rtol", "min_residual"});
     newton->checkChildren({});
     fem::NewtonOptions& options = analysis.newton;
     options.max_iterations = newton->getInt("max_iterations", options.max_iterations);
@@ -259,6 +259,24 @@ StaticAnalysis readStatic(const StrictElement& element) {
     options.displacement_tolerance =
         newton->getDouble("displacement_tolerance", options.displacement_tolerance);
     options.line_search = newton->getBool("line_search", options.line_search);
+    const bool febio = newton->getChoice("criterion", {"jawsim", "febio"}, "jawsim") == "febio";
+    options.test = febio ? fem::ConvergenceTest::kFebio : fem::ConvergenceTest::kJawsim;
+    for (const char* name : {"dtol", "etol", "rtol", "min_residual"}) {
+      if (newton->hasAttribute(name) && !febio) {
+        newton->failAttribute(name, "applies only to FEBio's convergence test",
+                              "add criterion=\"febio\", or use force_tolerance / displacement_tolerance");
+      }
+    }
+    for (const char* name : {"force_tolerance", "displacement_tolerance"}) {
+      if (newton->hasAttribute(name) && febio) {
+        newton->failAttribute(name, "does not apply to FEBio's convergence test",
+                              "use dtol, etol, rtol and min_residual with criterion=\"febio\"");
+      }
+    }
+    options.febio.dtol = newton->getDouble("dtol", options.febio.dtol);
+    options.febio.etol = newton->getDouble("etol", options.febio.etol);
+    options.febio.rtol = newton->getDouble("rtol", options.febio.rtol);
+    options.febio.min_residual = newton->getDouble("min_residual", options.febio.min_residual);
   }
   return analysis;
 }

@@ -107,6 +107,11 @@ StrictDocument StrictDocument::parse(const std::string& text, const std::string&
   return StrictDocument(document, display_name);
 }
 
+std::string StrictDocument::rootName() const {
+  const tinyxml2::XMLElement* root = document_->RootElement();
+  return root == nullptr ? std::string() : std::string(root->Name());
+}
+
 StrictElement StrictDocument::root(const std::string& expected_name) const {
   const tinyxml2::XMLElement* root = document_->RootElement();
   if (root == nullptr) {

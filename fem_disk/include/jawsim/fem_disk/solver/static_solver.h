@@ -21,14 +21,39 @@ struct StaticLoad {
   Eigen::VectorXd external_force_n;      ///< [3N] dead nodal forces [N] (empty: none)
 };
 
+/// Which test ends the Newton iterations.
+enum class ConvergenceTest {
+  /// jawsim's own: converged when EITHER ‖r_free‖ ≤ force_tolerance·(force scale) OR
+  /// ‖Δx‖ ≤ displacement_tolerance·(model size); see NewtonOptions.
+  kJawsim,
+  /// FEBio's (FESolidSolver2 / FENewtonSolver), checked after every iteration k ≥ 1 with the
+  /// line-search factor s, the free-DOF residual R, the Newton step u and the total free
+  /// displacement increment U of this load step; converged when ALL enabled tests pass:
+  ///   rtol > 0:  ‖R_k‖² ≤ rtol·‖R_0‖²             (rtol compares squared norms, as FEBio)
+  ///   dtol > 0:  s²‖u_k‖² ≤ dtol²·‖U_k‖²
+  ///   etol > 0:  s|u_k·R_k| ≤ etol·|u_0·R_0|
+  /// or when ‖R_k‖² < min_residual (FEBio's min_residual, also tested before iteration 1).
+  kFebio,
+};
+
+/// FEBio's solver tolerances (its defaults), used when NewtonOptions::test is kFebio.
+struct FebioTolerances {
+  double dtol = 0.001;          ///< displacement tolerance (0: test off)
+  double etol = 0.01;           ///< energy tolerance (0: test off)
+  double rtol = 0;              ///< residual tolerance (0: test off, FEBio's default)
+  double min_residual = 1e-20;  ///< squared-residual floor that counts as converged
+};
+
 struct NewtonOptions {
   int max_iterations = 30;
-  /// Converged when ‖r_free‖ ≤ force_tolerance·max(‖f_ext‖, ‖f_int(x₀ restricted)‖, 1e-12·scale)
-  /// and ‖Δx‖ ≤ displacement_tolerance·(model size) — both relative, FEBio's rtol / dtol.
+  /// kJawsim: converged when ‖r_free‖ ≤ force_tolerance·max(‖f_ext‖, ‖f_int(x₀ restricted)‖,
+  /// 1e-12·scale) or ‖Δx‖ ≤ displacement_tolerance·(model size), both relative.
   double force_tolerance = 1e-8;
   double displacement_tolerance = 1e-10;
   bool line_search = true;
   int max_line_search_halvings = 12;
+  ConvergenceTest test = ConvergenceTest::kJawsim;
+  FebioTolerances febio;  ///< used only when test == kFebio
 };
 
 struct NewtonReport {

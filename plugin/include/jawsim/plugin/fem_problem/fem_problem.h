@@ -1,8 +1,7 @@
 #pragma once
 /// @file
 /// The standalone FE problem: plain data, SI units, independent of any file format. The
-/// jawsim XML reader (problem_xml_reader.h) fills it today; an FEBio .feb reader can fill the
-/// same structs later. `validateFemProblem` checks what every reader must guarantee, and the
+/// jawsim XML reader (problem_xml_reader.h) and the FEBio .feb reader (feb_reader.h) fill it. `validateFemProblem` checks what every reader must guarantee, and the
 /// runner (problem_runner.h) executes it.
 ///
 /// Every item remembers where it was given (`where`, "file:line <element>"), so errors found
@@ -20,6 +19,7 @@
 #include "jawsim/fem_disk/assembly/fem_model.h"
 #include "jawsim/fem_disk/dynamics/backward_euler.h"
 #include "jawsim/fem_disk/material/volumetric_energy.h"
+#include "jawsim/fem_disk/mesh/tet_mesh.h"
 #include "jawsim/fem_disk/solver/static_solver.h"
 
 namespace jawsim::plugin::fem_problem {
@@ -50,8 +50,18 @@ struct SurfaceMeshSource {
   bool preserve_surface = true;
 };
 
+/// A tet mesh given in the problem file itself (an FEBio <Mesh>), already in m.
+struct InlineMeshSource {
+  fem::TetMesh mesh;
+  /// The file's id of node n (FEBio's 1-based ids, any order, gaps allowed), parallel to the
+  /// mesh's nodes; empty: ids are n + 1.
+  std::vector<int> node_ids;
+  /// The file's id of element e, parallel to the mesh's tets; empty: ids are e + 1.
+  std::vector<int> element_ids;
+};
+
 struct MeshSpec {
-  std::variant<BoxMeshSource, TetMeshFileSource, SurfaceMeshSource> source;
+  std::variant<BoxMeshSource, TetMeshFileSource, SurfaceMeshSource, InlineMeshSource> source;
   /// The length unit of the mesh file's coordinates, in m (1e-3 for mm). The mesh is scaled
   /// by it once when it is loaded; everything else in the problem is already in m.
   double file_length_unit_m = 1;
@@ -184,6 +194,32 @@ struct OutputSpec {
   std::string where;
 };
 
+// --- Data logs (FEBio <logfile>) ----------------------------------------------------------
+
+/// One quantity of a data log. Node quantities: displacement, current position, reaction
+/// force (non-zero only on constrained DOFs). Element quantities: Cauchy stress components,
+/// J = det F, von Mises ("effective") stress, principal stresses s1 ≥ s2 ≥ s3.
+enum class LogQuantity {
+  kUx, kUy, kUz, kX, kY, kZ, kRx, kRy, kRz,
+  kSx, kSy, kSz, kSxy, kSyz, kSxz, kJ, kEffectiveStress, kS1, kS2, kS3,
+};
+
+/// True for the node quantities (kUx .. kRz), false for the element ones.
+bool isNodeQuantity(LogQuantity quantity);
+
+/// A table of node or element values written every step to its own file, in FEBio's logfile
+/// layout ("*Step  = n", "*Time  = t", "*Data  = label", then "id<delim>v1<delim>v2..." lines).
+struct DataLogRequest {
+  bool node_data = true;                 ///< node_data (true) or element_data (false)
+  std::filesystem::path file;            ///< relative to the output folder
+  std::string data_label;                ///< the data string as given ("ux;uy;uz")
+  std::vector<LogQuantity> quantities;   ///< parsed from data_label
+  std::string delimiter = " ";           ///< between id and values (FEBio's default: one space)
+  std::string node_set;                  ///< node_data only: a node set name; "" for all nodes
+  bool comments = true;                  ///< write the "*Step/*Time/*Data" header lines
+  std::string where;
+};
+
 struct FemProblem {
   std::string name;                       ///< names the default output folder
   std::filesystem::path source_file;      ///< the file it was read from (for messages)
@@ -196,6 +232,11 @@ struct FemProblem {
   std::vector<NodalForce> forces;
   std::variant<StaticAnalysis, DynamicAnalysis> analysis;
   OutputSpec output;
+  std::vector<DataLogRequest> data_logs;  ///< FEBio logfile tables (none for jawsim XML)
+  /// Reader remarks about how the file's settings were mapped (e.g. "FEBio's BFGS is run as
+  /// full Newton"): printed before the run and written to summary.json, so that nothing the
+  /// file says is dropped without a word.
+  std::vector<std::string> notes;
 
   /// The time at which the default linear ramps reach 1 [s]: end_time_s or duration_s.
   double endTime() const;

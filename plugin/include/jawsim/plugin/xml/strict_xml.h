@@ -34,6 +34,8 @@ class StrictDocument {
 
   /// The root element; throws InputError unless it is named `expected_name`.
   StrictElement root(const std::string& expected_name) const;
+  /// The root element's name ("" when the document has none).
+  std::string rootName() const;
   /// The name used for the file in messages.
   const std::string& displayName() const { return display_name_; }
 
