@@ -197,7 +197,7 @@ void readLoadData(const StrictElement& load_data, Reader* reader) {
       if (text == "linear") {
         curve.interpolation = CurveInterpolation::kLinear;
       } else if (text == "step") {
-        curve.interpolation = CurveInterpolation::kStep;
+        curve.interpolation = CurveInterpolation::kStepNext;  // FEBio's STEP semantics
       } else {
         interpolate->fail("the interpolation '" + leafText(*interpolate) + "' is not supported",
                           "use LINEAR or STEP");

@@ -181,6 +181,7 @@ double LoadCurve::evaluate(double t) const {
   const auto upper = std::upper_bound(times_s.begin(), times_s.end(), t);
   const std::size_t i = static_cast<std::size_t>(upper - times_s.begin());  // times_s[i-1] ≤ t < times_s[i]
   if (interpolation == CurveInterpolation::kStep) return values[i - 1];
+  if (interpolation == CurveInterpolation::kStepNext) return values[i];
   const double s = (t - times_s[i - 1]) / (times_s[i] - times_s[i - 1]);
   return values[i - 1] + s * (values[i] - values[i - 1]);
 }

@@ -118,10 +118,14 @@ struct NodeSetSpec {
 
 // --- Load curves and boundary conditions -------------------------------------------------
 
-enum class CurveInterpolation { kLinear, kStep };
+/// kLinear: linear between knots. kStep: holds each knot's value until the next knot.
+/// kStepNext: FEBio's STEP (FEPointFunction): between knots the curve already has the value of
+/// the next knot, value(t) = values[n] for the first n with times_s[n] > t; at the first and
+/// last knot it has their own values.
+enum class CurveInterpolation { kLinear, kStep, kStepNext };
 
 /// A piecewise curve value(t) through (time_s[i], values[i]), times strictly increasing.
-/// Outside the knots it holds the end values. kStep holds each value until the next knot.
+/// Outside the knots it holds the end values.
 struct LoadCurve {
   std::string name;
   std::vector<double> times_s;
