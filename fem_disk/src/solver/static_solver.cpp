@@ -14,6 +14,34 @@ double calcPotential(const FemData& data, const Eigen::VectorXd& f_ext, const Ei
   return data.strain_energy - f_ext.dot(x);
 }
 
+// The tangent predictor of a prescribed motion δ (FEBio's approach): from the current
+// equilibrium, the free DOFs follow by one linear solve K_ff Δ_f = r_f − K_fc δ_c, so the
+// first Newton iterate is consistent with the moved boundary instead of squeezing the motion
+// into the elements next to it. Returns false (x unchanged) when the predicted state inverts an
+// element or the predictor is not needed.
+bool predictPrescribedMotion(const FemModel& model, const std::vector<char>& is_fixed,
+                             const Eigen::VectorXd& prescribed_increment, const Eigen::VectorXd& f_ext,
+                             FemData* data, SymmetricSolver* solver, Eigen::VectorXd* x) {
+  if (prescribed_increment.lpNorm<Eigen::Infinity>() == 0) return false;
+  calcFemState(model, *x, AssemblyOutput::kForceAndStiffness, data);
+  if (data->first_invalid_element >= 0) return false;
+  Eigen::VectorXd rhs = data->internal_force + f_ext;
+  rhs -= data->stiffness.selfadjointView<Eigen::Upper>() * prescribed_increment;
+  for (Eigen::Index i = 0; i < rhs.size(); ++i) if (is_fixed[i]) rhs[i] = 0;
+  eliminateFixedDofs(is_fixed, &data->stiffness);
+  Eigen::VectorXd free_increment;
+  try {
+    solver->solve(data->stiffness, rhs, &free_increment);
+  } catch (const std::runtime_error&) {
+    return false;
+  }
+  const Eigen::VectorXd predicted = *x + free_increment + prescribed_increment;
+  calcFemState(model, predicted, AssemblyOutput::kEnergy, data);
+  if (data->first_invalid_element >= 0) return false;
+  *x = predicted;
+  return true;
+}
+
 }  // namespace
 
 NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& load,
@@ -22,11 +50,12 @@ NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& loa
   JAWSIM_ASSERT(x->size() == n);
   JAWSIM_ASSERT(load.fixed_dofs.size() == load.fixed_positions_m.size());
   std::vector<char> is_fixed(n, 0);
+  Eigen::VectorXd prescribed_increment = Eigen::VectorXd::Zero(n);
   for (size_t k = 0; k < load.fixed_dofs.size(); ++k) {
     const int dof = load.fixed_dofs[k];
     JAWSIM_ASSERT(dof >= 0 && dof < n);
     is_fixed[dof] = 1;
-    (*x)[dof] = load.fixed_positions_m[k];
+    prescribed_increment[dof] = load.fixed_positions_m[k] - (*x)[dof];
   }
   const Eigen::VectorXd f_ext = load.external_force_n.size() == n ? load.external_force_n : Eigen::VectorXd::Zero(n);
   const auto freeResidual = [&](const FemData& data) {
@@ -49,6 +78,11 @@ NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& loa
   double last_alpha = 0;
   Eigen::VectorXd last_dx;
   Eigen::VectorXd step_increment = Eigen::VectorXd::Zero(n);
+  const Eigen::VectorXd x_start = *x;
+  if (!predictPrescribedMotion(model, is_fixed, prescribed_increment, f_ext, &data, &solver, x)) {
+    *x += prescribed_increment;  // no predictor (or it would invert an element): move the constrained DOFs alone
+  }
+  step_increment = *x - x_start;
   for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
     calcFemState(model, *x, AssemblyOutput::kForceAndStiffness, &data);
     if (data.first_invalid_element >= 0) {
