@@ -143,6 +143,7 @@ class ProblemRun {
     const fem::StaticLoad load = evaluateLoad(problem_, prepared_, t_to);
     const fem::NewtonReport report = fem::solveStaticEquilibrium(model_, load, analysis.newton, &x_);
     summary_.newton_iterations += report.iterations;
+    summary_.indefinite_solves += report.indefinite_fallbacks;
     *iterations += report.iterations;
     if (report.converged) return true;
     x_ = x_start;
@@ -370,6 +371,7 @@ class ProblemRun {
         .set("steps_requested", requestedSteps())
         .set("step_cuts", summary_.step_cuts)
         .set("newton_iterations", summary_.newton_iterations)
+        .set("indefinite_solves", summary_.indefinite_solves)
         .set("end_time_s", summary_.end_time_s)
         .set("wall_time_s", summary_.wall_time_s)
         .set("peak_von_mises_pa", summary_.peak_von_mises_pa)

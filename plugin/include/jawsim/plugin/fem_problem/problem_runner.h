@@ -44,6 +44,7 @@ struct FemRunSummary {
   int completed_steps = 0;        ///< solved increments (cut steps count each part)
   int step_cuts = 0;
   int newton_iterations = 0;      ///< total over all steps
+  int indefinite_solves = 0;      ///< Newton solves that used LU: the tangent was not positive definite
   double end_time_s = 0;          ///< the last time reached
   double wall_time_s = 0;
   double peak_von_mises_pa = 0;   ///< over all elements and steps
