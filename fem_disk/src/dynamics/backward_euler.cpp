@@ -54,6 +54,16 @@ struct BackwardEulerIntegrator::Impl {
   }
 };
 
+namespace {
+StepReport inversionReport(int element, const char* when) {
+  StepReport report;
+  report.ok = false;
+  report.first_invalid_element = element;
+  report.failure = "element " + std::to_string(element) + " inverted (J ≤ 0) " + when;
+  return report;
+}
+}  // namespace
+
 BackwardEulerIntegrator::BackwardEulerIntegrator(const FemModel& model, BackwardEulerOptions options)
     : impl_(std::make_unique<Impl>(model, options)) {}
 BackwardEulerIntegrator::~BackwardEulerIntegrator() = default;
@@ -87,12 +97,7 @@ StepReport BackwardEulerIntegrator::step(double h, const std::vector<int>& fixed
   for (int iteration = 0; iteration < max_iterations; ++iteration) {
     const Eigen::VectorXd x_new = state->x + h * v_new;
     calcFemState(model, x_new, AssemblyOutput::kForceAndStiffness, &s.data);
-    if (s.data.first_invalid_element >= 0) {
-      report.ok = false;
-      report.first_invalid_element = s.data.first_invalid_element;
-      report.failure = "element " + std::to_string(report.first_invalid_element) + " inverted (J ≤ 0)";
-      return report;
-    }
+    if (s.data.first_invalid_element >= 0) return inversionReport(s.data.first_invalid_element, "during the Newton iterations");
     // R(v⁺) = M(v⁺ − v) − h [f_ext + f_int(x + h v⁺) − (αM + βK) v⁺];  ∂R/∂v⁺ ≈ S.
     const Eigen::VectorXd M_vnew = s.applyMass(v_new);
     Eigen::VectorXd residual = M_vnew - M_v - h * s.data.internal_force + h * alpha * M_vnew;
@@ -129,12 +134,7 @@ StepReport BackwardEulerIntegrator::step(double h, const std::vector<int>& fixed
   }
   const Eigen::VectorXd x_new = state->x + h * v_new;
   calcFemState(model, x_new, AssemblyOutput::kEnergy, &s.data);
-  if (s.data.first_invalid_element >= 0) {
-    report.ok = false;
-    report.first_invalid_element = s.data.first_invalid_element;
-    report.failure = "element " + std::to_string(report.first_invalid_element) + " inverted (J ≤ 0) at the end of the step";
-    return report;
-  }
+  if (s.data.first_invalid_element >= 0) return inversionReport(s.data.first_invalid_element, "at the end of the step");
   state->x = x_new;
   state->v = v_new;
   return report;
