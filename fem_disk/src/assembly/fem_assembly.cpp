@@ -6,6 +6,7 @@
 
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/material/uncoupled_material.h"
+#include "jawsim/fem_disk/material/volumetric_stress.h"
 
 #ifdef JAWSIM_HAVE_OPENMP
 #include <omp.h>
@@ -91,15 +92,18 @@ void assembleElementFormulation(const FemModel& model, const Eigen::VectorXd& x,
       data->element_energy[e] = 0;
       return;
     }
-    t.energy = V * material.calcEnergyDensity(F);
-    data->element_energy[e] = t.energy;
-    if (what == AssemblyOutput::kEnergy) return;
     Eigen::Matrix3d P;
     Matrix9d A;
     if (what == AssemblyOutput::kForceAndStiffness) {
-      material.calcStressAndTangent(F, &P, &A);
+      // One material call: the energy agrees with calcEnergyDensity (bitwise for the
+      // uncoupled materials), so the energy does not depend on what was asked for.
+      t.energy = V * material.calcEnergyStressAndTangent(F, &P, &A);
+      data->element_energy[e] = t.energy;
       calcTetStiffnessUpper(A, G, V, &t.stiffness);
     } else {
+      t.energy = V * material.calcEnergyDensity(F);
+      data->element_energy[e] = t.energy;
+      if (what == AssemblyOutput::kEnergy) return;
       P = material.calcFirstPiolaStress(F);
     }
     t.force = calcTetInternalForce(P, G, V);
@@ -133,8 +137,20 @@ void assembleNodalFormulation(const FemModel& model, const Eigen::VectorXd& x, A
   const int num_nodes = model.numNodes();
   const int num_elements = model.numElements();
 
+  // Element volume ratios and, for the nodal stiffness stage, the element volume gradients
+  // ∂v_e/∂x_a = V_e cof(F_e) ∇N_a, once per element into a flat [E × 12] buffer (reused
+  // between calls; one per thread, as calcFemState may run on several threads at once).
+  const bool stiffness = what == AssemblyOutput::kForceAndStiffness;
+  static thread_local std::vector<double> volume_gradients;
+  if (stiffness) volume_gradients.resize(12 * static_cast<size_t>(num_elements));
   for (int e = 0; e < num_elements; ++e) {
-    data->element_J[e] = calcTetDeformationGradient(gatherNodes(mesh, x, e), model.getShapeGradients()[e]).determinant();
+    const Matrix43d& G = model.getShapeGradients()[e];
+    const Eigen::Matrix3d F = calcTetDeformationGradient(gatherNodes(mesh, x, e), G);
+    data->element_J[e] = F.determinant();
+    if (stiffness) {
+      Eigen::Map<Matrix34d>(volume_gradients.data() + 12 * static_cast<size_t>(e)).noalias() =
+          (model.getRestVolumes()[e] * calcCofactor(F)) * G.transpose();
+    }
   }
   const Eigen::VectorXd J_node = calcNodalVolumeRatio(model, data->element_J);
   Eigen::VectorXd pressure(num_nodes);
@@ -162,18 +178,28 @@ void assembleNodalFormulation(const FemModel& model, const Eigen::VectorXd& x, A
       data->element_energy[e] = 0;
       return;
     }
-    t.energy = V * material.calcIsochoricEnergyDensity(F);
-    data->element_energy[e] = t.energy;
-    if (what == AssemblyOutput::kEnergy) return;
-    Eigen::Matrix3d P;
-    Matrix9d A;
-    material.calcIsochoricStressAndTangent(F, &P, &A);
+    if (what == AssemblyOutput::kEnergy) {
+      t.energy = V * material.calcIsochoricEnergyDensity(F);
+      data->element_energy[e] = t.energy;
+      return;
+    }
     const double p_bar =
         0.25 * (pressure[mesh.tets(0, e)] + pressure[mesh.tets(1, e)] + pressure[mesh.tets(2, e)] + pressure[mesh.tets(3, e)]);
-    t.force = calcTetInternalForce(P, G, V) - p_bar * calcTetVolumeGradient(xe);
-    if (what == AssemblyOutput::kForceAndStiffness) {
-      t.stiffness = calcTetStiffness(A, G, V) + p_bar * calcTetVolumeHessian(xe);
+    // The averaged pressure acts on the element volume v = J V: its force −p̄ ∂v/∂x and its
+    // stiffness p̄ ∂²v/∂x² are the element contractions of p̄ cof F and p̄ ∂(cof F)/∂F (F is
+    // linear in x), which the material adds to P̄ and Ā (pressure stiffness 0 here: the U''
+    // coupling is the nodal stage's).
+    Eigen::Matrix3d P;
+    Matrix9d A;
+    if (stiffness) {
+      t.energy = V * material.calcIsochoricEnergyStressAndTangent(F, p_bar, 0, &P, &A);
+      calcTetStiffnessUpper(A, G, V, &t.stiffness);
+    } else {
+      t.energy = V * material.calcIsochoricEnergyDensity(F);
+      P = material.calcIsochoricStress(F) + p_bar * calcCofactor(F);
     }
+    data->element_energy[e] = t.energy;
+    t.force = calcTetInternalForce(P, G, V);
     if (!P.allFinite()) (*invalid)[e] = 1;
     scatterElement(model, e, t, what, data);
   });
@@ -187,18 +213,24 @@ void assembleNodalFormulation(const FemModel& model, const Eigen::VectorXd& x, A
   if (what != AssemblyOutput::kForceAndStiffness || !nodes_valid) return;
 
   // Nodal stage: (U''(Ĵ_n)/V̂_n) g gᵀ with g = Σ_{e∋n} ¼ ∂v_e/∂x over the node's patch.
+  // local_index[m] is node m's position in the current node's patch; entries of nodes
+  // outside the current patch are stale and never read (an element's nodes are in the patch
+  // of each of its nodes).
+  static thread_local std::vector<int> local_index;
+  local_index.resize(num_nodes);
   Eigen::VectorXd g;
   double* values = data->stiffness.valuePtr();
   for (int n = 0; n < num_nodes; ++n) {
     const int* patch = nodal.patch_nodes.data() + nodal.patch_start[n];
     const int patch_size = nodal.patch_start[n + 1] - nodal.patch_start[n];
+    for (int k = 0; k < patch_size; ++k) local_index[patch[k]] = k;
     g.setZero(3 * patch_size);
     for (int k = nodal.element_start[n]; k < nodal.element_start[n + 1]; ++k) {
       const int e = nodal.elements[k];
-      const Vector12d dv = calcTetVolumeGradient(gatherNodes(mesh, x, e));
+      const double* dv = volume_gradients.data() + 12 * static_cast<size_t>(e);
       for (int a = 0; a < 4; ++a) {
-        const int local = static_cast<int>(std::lower_bound(patch, patch + patch_size, mesh.tets(a, e)) - patch);
-        g.segment<3>(3 * local) += 0.25 * dv.segment<3>(3 * a);
+        double* ga = g.data() + 3 * local_index[mesh.tets(a, e)];
+        for (int i = 0; i < 3; ++i) ga[i] += 0.25 * dv[3 * a + i];
       }
     }
     const double c = U.calcPressureDerivative(J_node[n]) / nodal.rest_nodal_volume[n];

@@ -25,22 +25,21 @@ Vector12d calcTetInternalForce(const Eigen::Matrix3d& P, const Matrix43d& grad_N
 }
 
 void calcTetStiffnessUpper(const Matrix9d& A, const Matrix43d& grad_N, double V, Matrix12d* K) {
-  // K(3a+i, 3b+k) = V Σ_j ∇N_aj Σ_l A(i+3j, k+3l) ∇N_bl. Form AG(i+3j, 3b+k) first (9×12),
-  // then contract j for the blocks b ≥ a only: ~600 multiply-adds instead of the 2300 of
-  // Bᵀ A B with a dense B.
-  Eigen::Matrix<double, 9, 12> AG;
+  // K(3a+i, 3b+k) = V Σ_j ∇N_aj Σ_l A(i+3j, k+3l) ∇N_bl. Column by column: ag(i+3j) =
+  // Σ_l A(i+3j, k+3l) ∇N_bl is column 3b+k of A (I ⊗ ∇Nᵀ), and the rows 3a..3a+2 of column
+  // 3b+k of K are Σ_j ag(3j..3j+2) V ∇N_aj, for the blocks a ≤ b only: ~600 multiply-adds
+  // instead of the 2300 of Bᵀ A B with a dense B, all on contiguous memory.
+  const Eigen::Matrix<double, 3, 4> VGt = V * grad_N.transpose();
   for (int b = 0; b < 4; ++b) {
     for (int k = 0; k < 3; ++k) {
-      AG.col(3 * b + k) = A.col(k) * grad_N(b, 0) + A.col(k + 3) * grad_N(b, 1) +
-                          A.col(k + 6) * grad_N(b, 2);
-    }
-  }
-  for (int a = 0; a < 4; ++a) {
-    const double g0 = V * grad_N(a, 0), g1 = V * grad_N(a, 1), g2 = V * grad_N(a, 2);
-    const int columns = 12 - 3 * a;
-    for (int i = 0; i < 3; ++i) {
-      K->row(3 * a + i).tail(columns) =
-          g0 * AG.row(i).tail(columns) + g1 * AG.row(i + 3).tail(columns) + g2 * AG.row(i + 6).tail(columns);
+      const Eigen::Matrix<double, 9, 1> ag =
+          A.col(k) * grad_N(b, 0) + A.col(k + 3) * grad_N(b, 1) + A.col(k + 6) * grad_N(b, 2);
+      double* column = K->data() + 12 * (3 * b + k);
+      for (int a = 0; a <= b; ++a) {
+        Eigen::Map<Eigen::Vector3d>(column + 3 * a) = VGt(0, a) * ag.segment<3>(0) +
+                                                      VGt(1, a) * ag.segment<3>(3) +
+                                                      VGt(2, a) * ag.segment<3>(6);
+      }
     }
   }
 }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "jawsim/fem_disk/material/volumetric_stress.h"
 #include "parameter_checks.h"
@@ -13,14 +14,15 @@ namespace {
 constexpr double kNotANumber = std::numeric_limits<double>::quiet_NaN();
 
 // The kinematics and the partial derivatives of W̄(I1, I2, J) = C1 J^(−2/3) I1 +
-// C2 J^(−4/3) I2 − 3(C1 + C2) that both the stress and the tangent need. W̄_I1I1, W̄_I2I2 and
-// W̄_I1I2 vanish: W̄ is linear in I1 and I2.
+// C2 J^(−4/3) I2 − 3(C1 + C2) that the energy, the stress and the tangent need. W̄_I1I1,
+// W̄_I2I2 and W̄_I1I2 vanish: W̄ is linear in I1 and I2. Every entry point evaluates the
+// energy from these same expressions, so they agree bitwise.
 struct IsochoricKinematics {
   Eigen::Matrix3d C;    // FᵀF
   Eigen::Matrix3d H;    // cof F = ∂J/∂F
-  Eigen::Matrix3d dI2;  // ∂I2/∂F = 2 (I1 F − F C)
   double J, I1, I2;
-  double W1, W2, WJ;    // ∂W̄/∂I1, ∂W̄/∂I2, ∂W̄/∂J
+  double j_m23;         // J^(−2/3)
+  double W1, W2;        // ∂W̄/∂I1 = C1 J^(−2/3), ∂W̄/∂I2 = C2 J^(−4/3)
 };
 
 // Returns false (and leaves the rest unset) for J ≤ 0.
@@ -32,14 +34,58 @@ bool calcIsochoricKinematics(const Eigen::Matrix3d& F, double c1, double c2,
   k->C.noalias() = F.transpose() * F;
   k->I1 = k->C.trace();
   k->I2 = 0.5 * (k->I1 * k->I1 - k->C.squaredNorm());  // tr(C²) = C : C, C symmetric
-  k->dI2.noalias() = -2 * F * k->C;
-  k->dI2 += (2 * k->I1) * F;
   const double j_m13 = 1 / std::cbrt(k->J);  // cbrt, not pow: several times cheaper
-  const double j_m23 = j_m13 * j_m13;
-  k->W1 = c1 * j_m23;
-  k->W2 = c2 * j_m23 * j_m23;
-  k->WJ = -(2 * k->W1 * k->I1 + 4 * k->W2 * k->I2) / (3 * k->J);
+  k->j_m23 = j_m13 * j_m13;
+  k->W1 = c1 * k->j_m23;
+  k->W2 = c2 * k->j_m23 * k->j_m23;
   return true;
+}
+
+// W̄ = C1 (Ī1 − 3) + C2 (Ī2 − 3) from the kinematics.
+double isochoricEnergy(const IsochoricKinematics& k, double c1, double c2) {
+  return c1 * (k.j_m23 * k.I1 - 3) + c2 * (k.j_m23 * k.j_m23 * k.I2 - 3);
+}
+
+// ∂W̄/∂J = −(2 W̄_I1 I1 + 4 W̄_I2 I2) / (3J).
+double isochoricWJ(const IsochoricKinematics& k) {
+  return -(2 * k.W1 * k.I1 + 4 * k.W2 * k.I2) / (3 * k.J);
+}
+
+// What one entry of the tangent needs (see calcIsochoricEnergyStressAndTangent).
+struct TangentTerms {
+  Eigen::Matrix3d F, H, U, V, F4, B;
+  double two_W2, diagonal, c_J;
+  Eigen::Matrix3d C;
+};
+
+// Entry (i + 3j, k + 3l) of A and its mirror; every index is a compile-time constant, so
+// the branches and the index arithmetic vanish.
+template <int j, int l, int i, int k>
+inline void fillEntry(const TangentTerms& t, double* A) {
+  if constexpr (j == l && i > k) {
+    return;  // the lower triangle of a diagonal block: mirrored from the upper one
+  } else {
+    double a = t.U(i, j) * t.H(k, l) + t.H(i, j) * t.V(k, l) + t.F4(i, j) * t.F(k, l) -
+               t.two_W2 * (t.F(i, l) * t.F(k, j));
+    if constexpr (i == k) a -= t.two_W2 * t.C(l, j);
+    if constexpr (j == l) a -= t.two_W2 * t.B(i, k);
+    if constexpr (i == k && j == l) a += t.diagonal;
+    if constexpr (i != k && j != l) {
+      // c_J ∂²J/∂F∂F = c_J ε_ikm ε_jln F_mn (addCofactorDerivative): one term for distinct
+      // (i, k) and (j, l); ε = +1 for cyclic (i, k, m).
+      constexpr int m = 3 - i - k, n = 3 - j - l;
+      constexpr bool positive = (k == (i + 1) % 3) == (l == (j + 1) % 3);
+      a += positive ? t.c_J * t.F(m, n) : -(t.c_J * t.F(m, n));
+    }
+    constexpr int p = i + 3 * j, q = k + 3 * l;
+    A[p + 9 * q] = a;
+    A[q + 9 * p] = a;
+  }
+}
+
+template <int j, int l, int... e>
+inline void fillBlock(const TangentTerms& t, double* A, std::integer_sequence<int, e...>) {
+  (fillEntry<j, l, e % 3, e / 3>(t, A), ...);
 }
 
 }  // namespace
@@ -57,30 +103,38 @@ MooneyRivlinMaterial::MooneyRivlinMaterial(double c1_pa, double c2_pa, Volumetri
 }
 
 double MooneyRivlinMaterial::calcIsochoricEnergyDensity(const Eigen::Matrix3d& F) const {
-  const double J = F.determinant();
-  if (!(J > 0)) return kNotANumber;
-  const Eigen::Matrix3d C = F.transpose() * F;
-  const double I1 = C.trace();
-  const double I2 = 0.5 * (I1 * I1 - C.squaredNorm());
-  const double j_m23 = 1 / (std::cbrt(J) * std::cbrt(J));
-  return c1_ * (j_m23 * I1 - 3) + c2_ * (j_m23 * j_m23 * I2 - 3);
+  IsochoricKinematics k;
+  if (!calcIsochoricKinematics(F, c1_, c2_, &k)) return kNotANumber;
+  return isochoricEnergy(k, c1_, c2_);
 }
 
 Eigen::Matrix3d MooneyRivlinMaterial::calcIsochoricStress(const Eigen::Matrix3d& F) const {
   IsochoricKinematics k;
   if (!calcIsochoricKinematics(F, c1_, c2_, &k)) return Eigen::Matrix3d::Constant(kNotANumber);
-  return (2 * k.W1) * F + k.W2 * k.dI2 + k.WJ * k.H;
+  // P̄ = 2 W̄_I1 F + W̄_I2 ∂I2/∂F + W̄_J cof F with ∂I2/∂F = 2 (I1 F − F C).
+  return (2 * k.W1 + 2 * k.W2 * k.I1) * F - (2 * k.W2) * (F * k.C) + isochoricWJ(k) * k.H;
 }
 
 void MooneyRivlinMaterial::calcIsochoricStressAndTangent(const Eigen::Matrix3d& F,
                                                          Eigen::Matrix3d* P, Matrix9d* A) const {
+  calcIsochoricEnergyStressAndTangent(F, 0, 0, P, A);
+}
+
+double MooneyRivlinMaterial::calcIsochoricEnergyStressAndTangent(const Eigen::Matrix3d& F,
+                                                                 double pressure,
+                                                                 double pressure_derivative,
+                                                                 Eigen::Matrix3d* P,
+                                                                 Matrix9d* A) const {
   IsochoricKinematics k;
   if (!calcIsochoricKinematics(F, c1_, c2_, &k)) {
     P->setConstant(kNotANumber);
     A->setConstant(kNotANumber);
-    return;
+    return kNotANumber;
   }
-  *P = (2 * k.W1) * F + k.W2 * k.dI2 + k.WJ * k.H;
+  const double WJ = isochoricWJ(k);
+  const Eigen::Matrix3d FC = F * k.C;
+  // P = P̄ + p cof F.
+  *P = (2 * k.W1 + 2 * k.W2 * k.I1) * F - (2 * k.W2) * FC + (WJ + pressure) * k.H;
 
   // Second partials of W̄(I1, I2, J) that do not vanish.
   const double inv_J = 1 / k.J;
@@ -88,39 +142,37 @@ void MooneyRivlinMaterial::calcIsochoricStressAndTangent(const Eigen::Matrix3d& 
   const double W2J = -(4.0 / 3.0) * k.W2 * inv_J;
   const double WJJ = ((10.0 / 9.0) * k.W1 * k.I1 + (28.0 / 9.0) * k.W2 * k.I2) * inv_J * inv_J;
 
-  // A = Σ_ab W̄_ab (∂a/∂F ⊗ ∂b/∂F) + W̄_I1 ∂²I1 + W̄_I2 ∂²I2 + W̄_J ∂²J with a, b ∈ {I1, I2, J}:
-  //  - the gradient products: u ⊗ h + h ⊗ u + W̄_JJ h ⊗ h with u = W̄_I1J ∂I1/∂F + W̄_I2J ∂I2/∂F;
+  // A = Σ_ab W̄_ab (∂a/∂F ⊗ ∂b/∂F) + W̄_I1 ∂²I1 + W̄_I2 ∂²I2 + (W̄_J + p) ∂²J + dp/dJ h ⊗ h
+  // with a, b ∈ {I1, I2, J} and h = cof F:
+  //  - the gradient products: u ⊗ h + h ⊗ u + (W̄_JJ + dp/dJ) h ⊗ h with
+  //    u = W̄_I1J ∂I1/∂F + W̄_I2J ∂I2/∂F, ∂I1/∂F = 2F, ∂I2/∂F = 2 (I1 F − F C);
   //  - ∂²I1 = 2 δ_ik δ_jl;
   //  - ∂²I2_ijkl = 2 (2 F_ij F_kl + I1 δ_ik δ_jl − δ_ik C_lj − F_il F_kj − B_ik δ_jl),
   //    from ∂C_mj/∂F_kl = δ_ml F_kj + F_km δ_jl;
-  //  - ∂²J = ∂cof F/∂F (added by addCofactorDerivative).
-  // Every term is symmetric under (ij) ↔ (kl): fill one triangle and mirror, which halves
-  // the work and makes A exactly symmetric.
-  const Eigen::Matrix3d B = F * F.transpose();
-  const Eigen::Matrix3d U = (2 * W1J) * F + W2J * k.dI2;
-  const double diagonal = 2 * k.W1 + 2 * k.W2 * k.I1;
-  const double four_W2 = 4 * k.W2;
-  const double two_W2 = 2 * k.W2;
-  for (int l = 0; l < 3; ++l) {
-    for (int kk = 0; kk < 3; ++kk) {
-      const int q = vecIndex(kk, l);
-      const double h_q = k.H(kk, l);
-      const double u_q = U(kk, l);
-      const double v_q = u_q + WJJ * h_q;
-      const double f_q = four_W2 * F(kk, l);
-      for (int p = 0; p <= q; ++p) {
-        const int i = p % 3;
-        const int j = p / 3;
-        double a = U(i, j) * h_q + k.H(i, j) * v_q + F(i, j) * f_q - two_W2 * F(i, l) * F(kk, j);
-        if (i == kk) a -= two_W2 * k.C(l, j);
-        if (j == l) a -= two_W2 * B(i, kk);
-        if (p == q) a += diagonal;
-        (*A)(p, q) = a;
-        (*A)(q, p) = a;
-      }
-    }
-  }
-  addCofactorDerivative(F, k.WJ, A);  // keeps the symmetry: ∂²J is symmetric entry by entry
+  //  - ∂²J = ∂cof F/∂F = ε_ikm ε_jln F_mn.
+  // Every term is symmetric under (ij) ↔ (kl): the upper 3×3 blocks (j ≤ l) are filled
+  // entry by entry (the upper triangle of the diagonal ones) and mirrored, which makes A
+  // exactly symmetric.
+  TangentTerms t;
+  t.F = F;
+  t.H = k.H;
+  t.C = k.C;
+  t.U = (2 * W1J + 2 * W2J * k.I1) * F - (2 * W2J) * FC;
+  t.V = t.U + (WJJ + pressure_derivative) * k.H;
+  t.F4 = (4 * k.W2) * F;
+  t.B.noalias() = F * F.transpose();
+  t.two_W2 = 2 * k.W2;
+  t.diagonal = 2 * k.W1 + 2 * k.W2 * k.I1;
+  t.c_J = WJ + pressure;
+  double* a = A->data();
+  constexpr auto kBlock = std::make_integer_sequence<int, 9>{};
+  fillBlock<0, 0>(t, a, kBlock);
+  fillBlock<0, 1>(t, a, kBlock);
+  fillBlock<0, 2>(t, a, kBlock);
+  fillBlock<1, 1>(t, a, kBlock);
+  fillBlock<1, 2>(t, a, kBlock);
+  fillBlock<2, 2>(t, a, kBlock);
+  return isochoricEnergy(k, c1_, c2_);
 }
 
 }  // namespace jawsim::fem

@@ -37,6 +37,22 @@ Matrix9d UncoupledMaterial::calcFirstPiolaTangent(const Eigen::Matrix3d& F) cons
   return A;
 }
 
+double UncoupledMaterial::calcIsochoricEnergyStressAndTangent(const Eigen::Matrix3d& F,
+                                                              double pressure,
+                                                              double pressure_derivative,
+                                                              Eigen::Matrix3d* P,
+                                                              Matrix9d* A) const {
+  const double J = F.determinant();
+  if (!(J > 0)) {
+    P->setConstant(kNotANumber);
+    A->setConstant(kNotANumber);
+    return kNotANumber;
+  }
+  calcIsochoricStressAndTangent(F, P, A);
+  addVolumetricStressAndTangent(F, J, pressure, pressure_derivative, P, A);
+  return calcIsochoricEnergyDensity(F);
+}
+
 void UncoupledMaterial::calcStressAndTangent(const Eigen::Matrix3d& F, Eigen::Matrix3d* P,
                                              Matrix9d* A) const {
   const double J = F.determinant();
@@ -45,9 +61,22 @@ void UncoupledMaterial::calcStressAndTangent(const Eigen::Matrix3d& F, Eigen::Ma
     A->setConstant(kNotANumber);
     return;
   }
-  calcIsochoricStressAndTangent(F, P, A);
-  addVolumetricStressAndTangent(F, J, volumetric_.calcPressure(J),
-                                volumetric_.calcPressureDerivative(J), P, A);
+  calcIsochoricEnergyStressAndTangent(F, volumetric_.calcPressure(J),
+                                      volumetric_.calcPressureDerivative(J), P, A);
+}
+
+double UncoupledMaterial::calcEnergyStressAndTangent(const Eigen::Matrix3d& F, Eigen::Matrix3d* P,
+                                                     Matrix9d* A) const {
+  const double J = F.determinant();
+  if (!(J > 0)) {
+    P->setConstant(kNotANumber);
+    A->setConstant(kNotANumber);
+    return kNotANumber;
+  }
+  // The same sum, in the same order, as calcEnergyDensity: equal bitwise.
+  return calcIsochoricEnergyStressAndTangent(F, volumetric_.calcPressure(J),
+                                             volumetric_.calcPressureDerivative(J), P, A) +
+         volumetric_.calcEnergy(J);
 }
 
 }  // namespace jawsim::fem

@@ -3,14 +3,17 @@
 // combined call against the separate ones. The uncoupled materials' isochoric parts are
 // checked on their own as well, since the element layer uses them separately.
 
+#include <algorithm>
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <gtest/gtest.h>
 
 #include "fem_disk/material/material_test_support.h"
+#include "jawsim/fem_disk/material/volumetric_stress.h"
 #include "support/finite_difference.h"
 
 namespace jawsim::test {
@@ -113,6 +116,33 @@ TEST_P(MaterialDerivatives, CombinedCallMatchesSeparateCalls) {
   }
 }
 
+// calcEnergyStressAndTangent, the assembly's one call per element: its W is the energy of
+// calcEnergyDensity, its P the gradient of that energy and its A the Jacobian of its own P
+// (central differences), and both equal the separate calls up to rounding.
+TEST_P(MaterialDerivatives, EnergyStressAndTangentAreConsistentDerivatives) {
+  const auto combined_stress = [&](const Eigen::Matrix3d& G) {
+    Eigen::Matrix3d P;
+    Matrix9d A;
+    material_->calcEnergyStressAndTangent(G, &P, &A);
+    return P;
+  };
+  for (const Eigen::Matrix3d& F : samples_) {
+    Eigen::Matrix3d P;
+    Matrix9d A;
+    const double W = material_->calcEnergyStressAndTangent(F, &P, &A);
+    const double W_ref = material_->calcEnergyDensity(F);
+    EXPECT_LE(std::abs(W - W_ref), 1e-14 * std::max(1.0, std::abs(W_ref))) << "J = " << F.determinant();
+    EXPECT_LT(relativeError(toVec(P), numericalStress(*material_, F)), kFdRelativeTolerance)
+        << "J = " << F.determinant();
+    EXPECT_LT(relativeError(A, numericalTangent(combined_stress, F)), kFdRelativeTolerance)
+        << "J = " << F.determinant();
+    EXPECT_LE(relativeError(P, material_->calcFirstPiolaStress(F)), 1e-13);
+    EXPECT_LE(relativeError(A, material_->calcFirstPiolaTangent(F)), 1e-13);
+    EXPECT_LE((A - A.transpose()).norm(), 1e-13 * A.norm()) << "J = " << F.determinant();
+  }
+  expectChecksRan(2 * static_cast<int>(samples_.size()));
+}
+
 TEST_P(MaterialDerivatives, ValuesAreFiniteOverTheSampleRange) {
   for (const Eigen::Matrix3d& F : samples_) {
     Eigen::Matrix3d P;
@@ -172,6 +202,48 @@ TEST_P(UncoupledParts, IsochoricStressAndTangentAreDerivatives) {
     EXPECT_LE((A_iso - A_iso.transpose()).norm(), 1e-13 * A_iso.norm());
   }
   EXPECT_EQ(derivativeChecksRun() - checks_before_, 2 * static_cast<int>(samples_.size()));
+}
+
+// calcIsochoricEnergyStressAndTangent with a prescribed pressure p and pressure stiffness
+// dp/dJ: W̄ bitwise equal to calcIsochoricEnergyDensity, P = P̄ + p cof F the gradient of
+// W̄ + p (J − J₀) + ½ dp/dJ (J − J₀)² at F (J₀ = det F), and A the Jacobian of
+// G ↦ P̄(G) + (p + dp/dJ (det G − J₀)) cof G; it also matches the composition of the
+// separate isochoric calls with addVolumetricStressAndTangent.
+TEST_P(UncoupledParts, IsochoricEnergyStressAndTangentWithPressureAreDerivatives) {
+  const double kappa = material_->getBulkModulus();
+  for (const Eigen::Matrix3d& F : samples_) {
+    const double J0 = F.determinant();
+    for (const auto& [p, dp] : {std::pair{0.0, 0.0}, std::pair{-0.37 * kappa, 1.3 * kappa},
+                                std::pair{0.8 * kappa, 0.0}}) {
+      Eigen::Matrix3d P;
+      Matrix9d A;
+      const double W = material_->calcIsochoricEnergyStressAndTangent(F, p, dp, &P, &A);
+      EXPECT_EQ(W, material_->calcIsochoricEnergyDensity(F));
+      const Eigen::VectorXd P_fd = calcNumericalGradient(
+          [&](const Eigen::VectorXd& x) {
+            const Eigen::Matrix3d G = fromVec(x);
+            const double dJ = G.determinant() - J0;
+            return material_->calcIsochoricEnergyDensity(G) + p * dJ + 0.5 * dp * dJ * dJ;
+          },
+          toVec(F), kFdStep);
+      const Eigen::MatrixXd A_fd = numericalTangent(
+          [&](const Eigen::Matrix3d& G) {
+            return Eigen::Matrix3d(material_->calcIsochoricStress(G) +
+                                   (p + dp * (G.determinant() - J0)) * fem::calcCofactor(G));
+          },
+          F);
+      EXPECT_LT(relativeError(toVec(P), P_fd), kFdRelativeTolerance) << "J = " << J0 << ", p = " << p;
+      EXPECT_LT(relativeError(A, A_fd), kFdRelativeTolerance) << "J = " << J0 << ", p = " << p;
+      Eigen::Matrix3d P_ref;
+      Matrix9d A_ref;
+      material_->calcIsochoricStressAndTangent(F, &P_ref, &A_ref);
+      fem::addVolumetricStressAndTangent(F, J0, p, dp, &P_ref, &A_ref);
+      EXPECT_LE(relativeError(P, P_ref), 1e-12) << "J = " << J0 << ", p = " << p;
+      EXPECT_LE(relativeError(A, A_ref), 1e-12) << "J = " << J0 << ", p = " << p;
+      EXPECT_EQ(A, A.transpose());  // exactly symmetric
+    }
+  }
+  EXPECT_EQ(derivativeChecksRun() - checks_before_, 2 * 3 * static_cast<int>(samples_.size()));
 }
 
 TEST_P(UncoupledParts, IsochoricPartDependsOnTheIsochoricDeformationOnly) {

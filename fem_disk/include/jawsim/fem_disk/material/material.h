@@ -45,6 +45,17 @@ class Material {
     *A = calcFirstPiolaTangent(F);
   }
 
+  /// W, P and A together [J/m³, Pa, Pa]: the assembly's force-and-stiffness path, one
+  /// material call per element. Returns W; P and A as `calcStressAndTangent`. Materials
+  /// override it to share the kinematics (W then equals `calcEnergyDensity(F)` up to
+  /// rounding; the uncoupled materials' energies agree bitwise). The default calls
+  /// `calcStressAndTangent` and `calcEnergyDensity`.
+  virtual double calcEnergyStressAndTangent(const Eigen::Matrix3d& F, Eigen::Matrix3d* P,
+                                            Matrix9d* A) const {
+    calcStressAndTangent(F, P, A);
+    return calcEnergyDensity(F);
+  }
+
   /// Small-strain shear modulus μ [Pa] and bulk modulus κ [Pa] at F = I, for time-step and
   /// wave-speed estimates and for reporting.
   virtual double getShearModulus() const = 0;

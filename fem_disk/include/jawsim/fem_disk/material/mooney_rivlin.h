@@ -38,6 +38,9 @@ class MooneyRivlinMaterial final : public UncoupledMaterial {
   Eigen::Matrix3d calcIsochoricStress(const Eigen::Matrix3d& F) const override;
   void calcIsochoricStressAndTangent(const Eigen::Matrix3d& F, Eigen::Matrix3d* P,
                                      Matrix9d* A) const override;
+  double calcIsochoricEnergyStressAndTangent(const Eigen::Matrix3d& F, double pressure,
+                                             double pressure_derivative, Eigen::Matrix3d* P,
+                                             Matrix9d* A) const override;
 
  private:
   double c1_, c2_;

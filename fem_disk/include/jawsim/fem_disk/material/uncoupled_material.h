@@ -33,6 +33,19 @@ class UncoupledMaterial : public Material {
   /// evaluations such as line searches).
   virtual Eigen::Matrix3d calcIsochoricStress(const Eigen::Matrix3d& F) const;
 
+  /// W̄(F) [J/m³], returned, with the stress and tangent of W̄ plus a volumetric term of a
+  /// prescribed pressure p [Pa] and pressure stiffness dp/dJ [Pa] (layout of `vecIndex`):
+  ///   P = ∂W̄/∂F + p cof F,   A = ∂²W̄/∂F² + dp/dJ cof F ⊗ cof F + p ∂(cof F)/∂F
+  /// (the terms of `addVolumetricStressAndTangent`). p = U'(J), dp/dJ = U''(J) gives the
+  /// whole material's P and A; p = dp/dJ = 0 the isochoric part alone; the nodal-pressure
+  /// formulation passes its averaged pressure and 0. One call with shared kinematics: the
+  /// assembly's hot path. The default composes `calcIsochoricEnergyDensity`,
+  /// `calcIsochoricStressAndTangent` and `addVolumetricStressAndTangent`. The returned W̄
+  /// equals `calcIsochoricEnergyDensity(F)` bitwise. NaN (every output) for J ≤ 0.
+  virtual double calcIsochoricEnergyStressAndTangent(const Eigen::Matrix3d& F, double pressure,
+                                                     double pressure_derivative,
+                                                     Eigen::Matrix3d* P, Matrix9d* A) const;
+
   // Material: W = W̄ + U(J), P = P̄ + U'(J) J F⁻ᵀ, A = Ā + ∂(U'(J) J F⁻ᵀ)/∂F
   //   = Ā + U''(J) J² F⁻ᵀ ⊗ F⁻ᵀ + U'(J) ∂(J F⁻ᵀ)/∂F  (see volumetric_stress.h).
   double calcEnergyDensity(const Eigen::Matrix3d& F) const final;
@@ -40,6 +53,8 @@ class UncoupledMaterial : public Material {
   Matrix9d calcFirstPiolaTangent(const Eigen::Matrix3d& F) const final;
   void calcStressAndTangent(const Eigen::Matrix3d& F, Eigen::Matrix3d* P,
                             Matrix9d* A) const final;
+  double calcEnergyStressAndTangent(const Eigen::Matrix3d& F, Eigen::Matrix3d* P,
+                                    Matrix9d* A) const final;
   double getBulkModulus() const final { return volumetric_.getBulkModulus(); }
 
  private:
