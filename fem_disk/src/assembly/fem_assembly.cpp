@@ -234,11 +234,22 @@ void assembleNodalFormulation(const FemModel& model, const Eigen::VectorXd& x, A
       }
     }
     const double c = U.calcPressureDerivative(J_node[n]) / nodal.rest_nodal_volume[n];
+    // Column by column over the upper triangle: each patch node's rows of a column are one
+    // run of consecutive values (see NodalPatches::dest), one table entry per run.
     const int* dest = nodal.dest.data() + nodal.dest_start[n];
-    const int dofs = 3 * patch_size;
-    for (int r = 0; r < dofs; ++r) {
-      const double cg = c * g[r];
-      for (int col = r; col < dofs; ++col) values[*dest++] += cg * g[col];
+    for (int node = 0; node < patch_size; ++node) {
+      for (int i = 0; i < 3; ++i) {
+        const int col = 3 * node + i;
+        const double cg = c * g[col];
+        for (int q = 0; q < node; ++q) {
+          double* v = values + *dest++;
+          v[0] += cg * g[3 * q];
+          v[1] += cg * g[3 * q + 1];
+          v[2] += cg * g[3 * q + 2];
+        }
+        double* v = values + *dest++;
+        for (int r = 0; r <= i; ++r) v[r] += cg * g[3 * node + r];
+      }
     }
   }
 }

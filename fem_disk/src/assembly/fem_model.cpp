@@ -209,9 +209,13 @@ FemModel::FemModel(TetMesh rest_mesh, std::shared_ptr<const Material> material,
       nodal_.element_start.push_back(static_cast<int>(nodal_.elements.size()));
       for (int e : node_elements[n]) nodal_.rest_nodal_volume[n] += rest_volume_[e] / 4;
       const int dofs = 3 * static_cast<int>(patch.size());
-      for (int r = 0; r < dofs; ++r) {
-        for (int c = r; c < dofs; ++c) {
-          nodal_.dest.push_back(findEntry(pattern_, 3 * patch[r / 3] + r % 3, 3 * patch[c / 3] + c % 3));
+      for (int c = 0; c < dofs; ++c) {
+        const int C = 3 * patch[c / 3] + c % 3;
+        for (int q = 0; 3 * q <= c; ++q) {
+          const int first = findEntry(pattern_, 3 * patch[q], C);
+          const int last_row = std::min(3 * q + 2, c);
+          JAWSIM_ASSERT(findEntry(pattern_, 3 * patch[q] + last_row - 3 * q, C) == first + last_row - 3 * q);
+          nodal_.dest.push_back(first);
         }
       }
       nodal_.dest_start.push_back(static_cast<int>(nodal_.dest.size()));

@@ -84,7 +84,11 @@ class FemModel {
     std::vector<int> patch_start;      ///< [N+1] into patch_nodes
     std::vector<int> patch_nodes;      ///< sorted node indices of the patch of each node
     std::vector<int> dest_start;       ///< [N+1] into dest
-    std::vector<int> dest;             ///< value positions, row-major over (r ≤ c) of the patch
+    /// Value positions of the upper triangle (r ≤ c) of the patch block, column by column:
+    /// for patch dof c and each patch node q with 3q ≤ c, the position of entry (3q, c), which
+    /// starts the run of rows 3q .. min(3q + 2, c): consecutive in the column-major value
+    /// array, since each coupled node pair fills its 3×3 block of the pattern.
+    std::vector<int> dest;
     std::vector<int> element_start;    ///< [N+1] into elements
     std::vector<int> elements;         ///< elements incident to each node
     Eigen::VectorXd rest_nodal_volume; ///< [N] V̂_n = Σ V_e/4 [m³]
