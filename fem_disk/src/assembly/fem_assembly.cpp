@@ -23,7 +23,7 @@ Matrix34d gatherNodes(const TetMesh& mesh, const Eigen::VectorXd& x, int e) {
   return xe;
 }
 
-// Below this many elements a parallel region costs more than it saves (one barrier per colour).
+// Below this many elements a second thread costs more than it saves.
 constexpr int kMinElementsForThreads = 2048;
 
 int threadCount(const FemModel& model) {
@@ -45,21 +45,20 @@ struct ElementTerms {
   bool valid = true;
 };
 
-// Runs `body(e)` for every element, colour by colour, in parallel within a colour. Elements
-// of one colour share no node, so their scatters never touch the same entry, and each entry
-// receives its contributions in colour order whatever the thread count: deterministic.
+// Runs `body(e)` for every element: the two parts of the model's schedule concurrently (their
+// elements touch disjoint node sets, so their scatters never meet), then the separator
+// elements in order. Each matrix entry thus receives its contributions in the same order for
+// any thread count: bitwise deterministic. One synchronisation point per call, so a thread
+// that loses its core to another process delays the assembly by its own share only.
 template <typename Body>
-void forEachElementByColor(const FemModel& model, Body&& body) {
-  const auto& colors = model.getColors();
-  [[maybe_unused]] const int threads = threadCount(model);
-#pragma omp parallel num_threads(threads) if (threads > 1)
-  {
-    for (const std::vector<int>& color : colors) {
-      const int count = static_cast<int>(color.size());
-#pragma omp for schedule(static)
-      for (int k = 0; k < count; ++k) body(color[k]);
-    }
+void forEachElement(const FemModel& model, Body&& body) {
+  const FemModel::AssemblySchedule& schedule = model.getAssemblySchedule();
+  [[maybe_unused]] const int threads = std::min(threadCount(model), 2);
+#pragma omp parallel for num_threads(threads) schedule(static, 1) if (threads > 1)
+  for (int part = 0; part < 2; ++part) {
+    for (int e : schedule.parts[part]) body(e);
   }
+  for (int e : schedule.separator) body(e);
 }
 
 void scatterElement(const FemModel& model, int e, const ElementTerms& t, AssemblyOutput what,
@@ -79,7 +78,7 @@ void assembleElementFormulation(const FemModel& model, const Eigen::VectorXd& x,
                                 FemData* data, std::vector<char>* invalid) {
   const Material& material = model.getMaterial();
   const TetMesh& mesh = model.getRestMesh();
-  forEachElementByColor(model, [&](int e) {
+  forEachElement(model, [&](int e) {
     const Matrix34d xe = gatherNodes(mesh, x, e);
     const Matrix43d& G = model.getShapeGradients()[e];
     const double V = model.getRestVolumes()[e];
@@ -138,10 +137,9 @@ void assembleNodalFormulation(const FemModel& model, const Eigen::VectorXd& x, A
   const int num_elements = model.numElements();
 
   // Element volume ratios and, for the nodal stiffness stage, the element volume gradients
-  // ∂v_e/∂x_a = V_e cof(F_e) ∇N_a, once per element into a flat [E × 12] buffer (reused
-  // between calls; one per thread, as calcFemState may run on several threads at once).
+  // ∂v_e/∂x_a = V_e cof(F_e) ∇N_a, once per element into a flat [E × 12] buffer.
   const bool stiffness = what == AssemblyOutput::kForceAndStiffness;
-  static thread_local std::vector<double> volume_gradients;
+  std::vector<double>& volume_gradients = data->volume_gradients;
   if (stiffness) volume_gradients.resize(12 * static_cast<size_t>(num_elements));
   for (int e = 0; e < num_elements; ++e) {
     const Matrix43d& G = model.getShapeGradients()[e];
@@ -167,7 +165,7 @@ void assembleNodalFormulation(const FemModel& model, const Eigen::VectorXd& x, A
   }
 
   // Element stage: isochoric terms plus the averaged nodal pressure acting on the element volume.
-  forEachElementByColor(model, [&](int e) {
+  forEachElement(model, [&](int e) {
     const Matrix34d xe = gatherNodes(mesh, x, e);
     const Matrix43d& G = model.getShapeGradients()[e];
     const double V = model.getRestVolumes()[e];
@@ -216,7 +214,7 @@ void assembleNodalFormulation(const FemModel& model, const Eigen::VectorXd& x, A
   // local_index[m] is node m's position in the current node's patch; entries of nodes
   // outside the current patch are stale and never read (an element's nodes are in the patch
   // of each of its nodes).
-  static thread_local std::vector<int> local_index;
+  std::vector<int>& local_index = data->patch_position;
   local_index.resize(num_nodes);
   Eigen::VectorXd g;
   double* values = data->stiffness.valuePtr();

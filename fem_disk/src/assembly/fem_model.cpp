@@ -86,21 +86,28 @@ int findEntry(const SparseMatrix& pattern, int row, int col) {
   return static_cast<int>(it - pattern.innerIndexPtr());
 }
 
-std::vector<std::vector<int>> colorElements(const TetMesh& mesh) {
-  std::vector<std::vector<int>> node_colors(mesh.numNodes());
-  std::vector<std::vector<int>> colors;
-  std::vector<char> used;
+FemModel::AssemblySchedule splitForTwoThreads(const TetMesh& mesh) {
+  const Eigen::Vector3d extent = mesh.nodes.rowwise().maxCoeff() - mesh.nodes.rowwise().minCoeff();
+  Eigen::Index axis = 0;
+  extent.maxCoeff(&axis);
+  std::vector<double> coordinate(mesh.numNodes());
+  for (int n = 0; n < mesh.numNodes(); ++n) coordinate[n] = mesh.nodes(axis, n);
+  std::vector<double> sorted = coordinate;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
+  FemModel::AssemblySchedule schedule;
   for (int e = 0; e < mesh.numTets(); ++e) {
-    used.assign(colors.size() + 1, 0);
-    for (int a = 0; a < 4; ++a) {
-      for (int c : node_colors[mesh.tets(a, e)]) used[c] = 1;
+    int below = 0;
+    for (int a = 0; a < 4; ++a) below += coordinate[mesh.tets(a, e)] < median ? 1 : 0;
+    if (below == 4) {
+      schedule.parts[0].push_back(e);
+    } else if (below == 0) {
+      schedule.parts[1].push_back(e);
+    } else {
+      schedule.separator.push_back(e);
     }
-    const int color = static_cast<int>(std::find(used.begin(), used.end(), 0) - used.begin());
-    if (color == static_cast<int>(colors.size())) colors.emplace_back();
-    colors[color].push_back(e);
-    for (int a = 0; a < 4; ++a) node_colors[mesh.tets(a, e)].push_back(color);
   }
-  return colors;
+  return schedule;
 }
 
 }  // namespace
@@ -182,7 +189,7 @@ FemModel::FemModel(TetMesh rest_mesh, std::shared_ptr<const Material> material,
       }
     }
   }
-  colors_ = colorElements(mesh_);
+  schedule_ = splitForTwoThreads(mesh_);
 
   consistent_mass_ = pattern_;
   for (int e = 0; e < num_elements; ++e) {

@@ -118,7 +118,8 @@ TEST(FemAssembly, ResultsAreBitwiseIdenticalForAnyThreadCount) {
     // Large enough (2880 tets) that the two-thread model really runs in parallel.
     const FemModel serial(smallBlock(10, 8, 6), diskMaterial(), one, "block");
     const FemModel parallel(smallBlock(10, 8, 6), diskMaterial(), two, "block");
-    ASSERT_GT(serial.getColors().size(), 1u);
+    ASSERT_FALSE(serial.getAssemblySchedule().parts[0].empty());
+    ASSERT_FALSE(serial.getAssemblySchedule().parts[1].empty());
     const Eigen::VectorXd x = perturbed(serial, 3, 0.05e-3);
     FemData a(serial), b(parallel);
     calcFemState(serial, x, AssemblyOutput::kForceAndStiffness, &a);
@@ -130,20 +131,27 @@ TEST(FemAssembly, ResultsAreBitwiseIdenticalForAnyThreadCount) {
   }
 }
 
-TEST(FemAssembly, ColoursNeverShareANode) {
-  const FemModel model(smallBlock(5, 4, 3), diskMaterial(), {}, "block");
-  int elements = 0;
-  for (const auto& color : model.getColors()) {
-    std::vector<char> seen(model.numNodes(), 0);
-    for (int e : color) {
-      ++elements;
+TEST(FemAssembly, ScheduleCoversEveryElementOnceAndItsPartsShareNoNode) {
+  const FemModel model(smallBlock(10, 8, 6), diskMaterial(), {}, "block");
+  const auto& schedule = model.getAssemblySchedule();
+  std::vector<int> seen_elements(model.numElements(), 0);
+  std::vector<int> node_part(model.numNodes(), -1);
+  for (int part = 0; part < 2; ++part) {
+    for (int e : schedule.parts[part]) {
+      ++seen_elements[e];
       for (int a = 0; a < 4; ++a) {
-        EXPECT_FALSE(seen[model.getRestMesh().tets(a, e)]);
-        seen[model.getRestMesh().tets(a, e)] = 1;
+        int& owner = node_part[model.getRestMesh().tets(a, e)];
+        EXPECT_TRUE(owner == -1 || owner == part) << "element " << e << " shares a node with the other part";
+        owner = part;
       }
     }
   }
-  EXPECT_EQ(elements, model.numElements());
+  for (int e : schedule.separator) ++seen_elements[e];
+  for (int count : seen_elements) EXPECT_EQ(count, 1);
+  // The split is balanced and the separator is a thin layer.
+  const double n0 = static_cast<double>(schedule.parts[0].size()), n1 = static_cast<double>(schedule.parts[1].size());
+  EXPECT_LT(std::abs(n0 - n1), 0.2 * (n0 + n1));
+  EXPECT_LT(static_cast<double>(schedule.separator.size()), 0.25 * model.numElements());
 }
 
 TEST(FemAssembly, LinearFieldPatchTestIsExactForEveryMaterialAndFormulation) {

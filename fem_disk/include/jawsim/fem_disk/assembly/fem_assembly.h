@@ -4,6 +4,8 @@
 /// tangent stiffness, with per-element diagnostics (FEBio-style). Pure functions of
 /// (model, x) writing into caller-owned FemData.
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "jawsim/fem_disk/assembly/fem_model.h"
@@ -22,6 +24,10 @@ struct FemData {
   /// The first element with J ≤ 0 (or a non-finite stress), −1 if none: results are then
   /// not usable and the caller must cut its step or report the element.
   int first_invalid_element = -1;
+
+  // Scratch of the nodal formulation, kept between calls to avoid allocation.
+  std::vector<double> volume_gradients;  ///< [12·E] ∂v_e/∂x of each element [m²]
+  std::vector<int> patch_position;       ///< [N] a node's position in the current patch
 };
 
 /// What `calcFemState` computes. Each stage includes the ones before it: the energy is always

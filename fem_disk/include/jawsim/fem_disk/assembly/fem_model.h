@@ -1,10 +1,11 @@
 #pragma once
 /// @file
 /// FemModel: the immutable description of one FEM body (rest mesh, material, density, rest
-/// shape data, stiffness sparsity pattern, element colouring). Everything that changes in time
+/// shape data, stiffness sparsity pattern, parallel assembly schedule). Everything that changes in time
 /// (node positions and velocities) lives outside, in the caller's state; scratch and results
 /// of a computation live in `FemData` (MuJoCo's mjModel / mjData split).
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -35,8 +36,9 @@ struct FemModelOptions {
   /// Rayleigh damping D = α M + β K: α [1/s], β [s].
   double rayleigh_mass_per_s = 0;
   double rayleigh_stiffness_s = 0;
-  /// Threads for assembly (0: the OpenMP default; meshes under 2048 tets always run on one).
-  /// Results are bitwise identical for any value.
+  /// Threads for assembly (0: the OpenMP default). At most 2 are used (the schedule has two
+  /// parts; more cores go to assembling the two disks concurrently), and meshes under 2048 tets
+  /// run on one. Results are bitwise identical for any value.
   int num_threads = 0;
 };
 
@@ -75,9 +77,16 @@ class FemModel {
     std::vector<int> dest;   ///< [78·E] position in the value array of the global matrix.
   };
   const ElementScatter& getElementScatter() const { return scatter_; }
-  /// Element colours: no two elements of one colour share a node, so a colour can be
-  /// scattered in parallel without races and in a fixed order (deterministic sums).
-  const std::vector<std::vector<int>>& getColors() const { return colors_; }
+  /// The parallel assembly schedule. The nodes are split in two halves by the median along
+  /// the mesh's longest axis; `parts[p]` holds the elements whose nodes all lie in half p, and
+  /// `separator` the elements that straddle the split. The two parts touch disjoint matrix
+  /// entries, so two threads assemble them without races; the separator follows. The schedule
+  /// does not depend on the thread count, so neither do the sums (bitwise deterministic).
+  struct AssemblySchedule {
+    std::array<std::vector<int>, 2> parts;
+    std::vector<int> separator;
+  };
+  const AssemblySchedule& getAssemblySchedule() const { return schedule_; }
   /// Nodal formulation tables: for node n, its patch nodes and the value positions of the
   /// upper triangle of the patch's (3P)² outer-product block.
   struct NodalPatches {
@@ -105,7 +114,7 @@ class FemModel {
   SparseMatrix pattern_;
   SparseMatrix consistent_mass_;
   ElementScatter scatter_;
-  std::vector<std::vector<int>> colors_;
+  AssemblySchedule schedule_;
   NodalPatches nodal_;
 };
 
