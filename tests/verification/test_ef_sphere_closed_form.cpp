@@ -86,16 +86,30 @@ TEST(EfSphereClosedForm, NodalForceConvergesToTheSphereFormula) {
   auto gap = [](double r) { return kR - std::sqrt(kR * kR - r * r); };
   double previous = std::numeric_limits<double>::infinity();
   double last = 0;
-  for (int rings : {6, 12, 24, 48, 96}) {
+  // The grid reaches 1.25 a, so that with 5·2ᵏ rings the contact edge r = a always lies on a ring
+  // (ring 4·2ᵏ): the quadrature error is then free of the edge's position within a cell and
+  // decreases steadily (second order).
+  for (int rings : {5, 10, 20, 40, 80, 160}) {
     const Sample s = calcMeshForce(rings, gap, 1.25 * a, true);
     const double error = std::abs(s.force - exact) / exact;
-    std::printf("sphere: rings %3d  contacts %6d  F %.6f  exact %.6f  relative error %.3e\n", rings, s.contacts,
-                s.force, exact, error);
+    std::printf("sphere: rings %3d  contacts %6d  F %.6f  exact %.6f  relative error %.3e  (ratio %.2f)\n", rings,
+                s.contacts, s.force, exact, error, previous / error);
     EXPECT_LT(error, previous) << "no convergence at " << rings << " rings";
+    if (rings >= 20) {
+      EXPECT_GT(previous / error, 3.0) << "slower than second order at " << rings << " rings";
+    }
     previous = error;
     last = error;
   }
-  EXPECT_LT(last, 1e-3);
+  EXPECT_LT(last, 1e-4);
+  // A grid that does not conform to the contact edge converges too, less regularly: within 1 %
+  // already at a few hundred nodes.
+  for (int rings : {7, 13, 29, 61, 97}) {
+    const Sample s = calcMeshForce(rings, gap, 1.25 * a, true);
+    const double error = std::abs(s.force - exact) / exact;
+    std::printf("sphere, non-conforming: rings %3d  contacts %6d  relative error %.3e\n", rings, s.contacts, error);
+    EXPECT_LT(error, 1e-2);
+  }
   // With the areas of the sphere's own surface (not projected on the layer) the sum converges to
   // ∫ p dS instead — 0.79 % more here (on a sphere ∫ p dS equals the paraboloid formula).
   const Sample surface = calcMeshForce(96, gap, 1.25 * a, false);
@@ -111,15 +125,19 @@ TEST(EfSphereClosedForm, NodalForceConvergesToTheParaboloidFormula) {
   auto gap = [](double r) { return r * r / (2 * kR); };
   double previous = std::numeric_limits<double>::infinity();
   double last = 0;
-  for (int rings : {6, 12, 24, 48, 96}) {
+  for (int rings : {5, 10, 20, 40, 80, 160}) {
     const Sample s = calcMeshForce(rings, gap, 1.25 * a, true);
     const double error = std::abs(s.force - exact) / exact;
-    std::printf("paraboloid: rings %3d  F %.6f  exact %.6f  relative error %.3e\n", rings, s.force, exact, error);
+    std::printf("paraboloid: rings %3d  F %.6f  exact %.6f  relative error %.3e  (ratio %.2f)\n", rings, s.force,
+                exact, error, previous / error);
     EXPECT_LT(error, previous);
+    if (rings >= 20) {
+      EXPECT_GT(previous / error, 3.0);
+    }
     previous = error;
     last = error;
   }
-  EXPECT_LT(last, 1e-3);
+  EXPECT_LT(last, 1e-4);
 }
 
 }  // namespace

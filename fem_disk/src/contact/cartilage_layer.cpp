@@ -19,6 +19,9 @@ namespace {
 // a cosine ≤ kOppositeCosine with the source triangle's.
 constexpr double kMaxRayThicknesses = 4.0;
 constexpr double kOppositeCosine = -0.5;
+// Face triangles are connected across an edge only where their normals differ by less than 90°:
+// where the faces meet at a tapered (knife) edge, the crease separates them.
+constexpr double kSmoothCosine = 0.0;
 // A component whose ray partners lie in itself for more than this fraction of its rays means the
 // two faces are connected: refuse.
 constexpr double kMaxSelfPairing = 0.02;
@@ -157,10 +160,11 @@ CartilageLayer CartilageLayer::fromArticularSurface(const TriMesh& surface, doub
   return layer;
 }
 
-CartilageLayer CartilageLayer::fromClosedShell(const TriMesh& shell, const Eigen::Vector3d& joint_space_point,
+CartilageLayer CartilageLayer::fromClosedShell(const TriMesh& shell, const Eigen::Matrix3Xd& joint_side_points,
                                                const std::string& source) {
-  JAWSIM_THROW_UNLESS(joint_space_point.allFinite(), source, "the joint-space point is not finite",
-                      "give a finite point on the joint side of the layer (e.g. the disk's centroid)");
+  JAWSIM_THROW_UNLESS(joint_side_points.cols() > 0 && joint_side_points.allFinite(), source,
+                      "the joint-side points are missing or not finite",
+                      "give finite points on the joint side of the layer (e.g. the surface nodes of the disk it touches)");
   JAWSIM_THROW_UNLESS(shell.vertices.allFinite(), source, "a vertex coordinate is not finite",
                       "repair the mesh");
   requireClosedManifold(shell, source);
@@ -203,7 +207,8 @@ CartilageLayer CartilageLayer::fromClosedShell(const TriMesh& shell, const Eigen
     if (partner[static_cast<size_t>(t)] < 0) continue;
     for (int k = 0; k < 3; ++k) {
       const int other = neighbour[static_cast<size_t>(3 * t + k)];
-      if (other >= 0 && partner[static_cast<size_t>(other)] >= 0) {
+      if (other >= 0 && partner[static_cast<size_t>(other)] >= 0 &&
+          normals.col(t).dot(normals.col(other)) > kSmoothCosine) {
         parent[static_cast<size_t>(findRoot(parent, t))] = findRoot(parent, other);
       }
     }
@@ -279,23 +284,31 @@ CartilageLayer CartilageLayer::fromClosedShell(const TriMesh& shell, const Eigen
       }
     }
   }
-  // 4. Which colour faces the joint space.
-  double facing[2] = {0, 0}, colour_area[2] = {0, 0};
+  // 4. Which colour faces the joint space: every joint-side point votes for the colour of the
+  // shell triangle nearest to it, if it lies on that triangle's outer side (points inside the
+  // shell's material do not vote); the majority is the articular face.
+  double colour_area[2] = {0, 0};
   for (int t = 0; t < num_triangles; ++t) {
     const int c = component[static_cast<size_t>(t)];
-    if (c < 0 || colour[static_cast<size_t>(c)] < 0) continue;
-    const Eigen::Vector3d centroid = (corner(shell, t, 0) + corner(shell, t, 1) + corner(shell, t, 2)) / 3;
-    const Eigen::Vector3d to_joint = joint_space_point - centroid;
-    const double distance = to_joint.norm();
-    if (distance > 0) facing[colour[static_cast<size_t>(c)]] += areas[static_cast<size_t>(t)] * normals.col(t).dot(to_joint) / distance;
-    colour_area[colour[static_cast<size_t>(c)]] += areas[static_cast<size_t>(t)];
+    if (c >= 0 && colour[static_cast<size_t>(c)] >= 0) colour_area[colour[static_cast<size_t>(c)]] += areas[static_cast<size_t>(t)];
   }
   JAWSIM_THROW_UNLESS(colour_area[1] > 0, source, "only one face of the shell was found",
                       "give a closed thin shell with an articular and a bone-side face");
-  const int articular_colour = facing[0] >= facing[1] ? 0 : 1;
-  JAWSIM_THROW_UNLESS(facing[articular_colour] > 0, source,
-                      "neither face of the shell faces the joint-space point",
-                      "give a point on the joint side of the layer (e.g. the centroid of the disk it touches)");
+  int votes[2] = {0, 0};
+  int hint = -1;
+  for (Eigen::Index k = 0; k < joint_side_points.cols(); ++k) {
+    const TriangleBvh::ClosestPoint nearest = shell_bvh.findClosestPoint(joint_side_points.col(k), hint);
+    hint = nearest.triangle;
+    const int c = component[static_cast<size_t>(nearest.triangle)];
+    if (c < 0 || colour[static_cast<size_t>(c)] < 0) continue;  // nearest to the rim: no vote
+    if ((joint_side_points.col(k) - nearest.point).dot(normals.col(nearest.triangle)) <= 0) continue;
+    ++votes[colour[static_cast<size_t>(c)]];
+  }
+  JAWSIM_THROW_UNLESS(votes[0] + votes[1] > 0, source,
+                      "none of the " + std::to_string(joint_side_points.cols()) +
+                          " joint-side points lies outside the shell near one of its faces",
+                      "give points on the joint side of the layer (e.g. the surface nodes of the disk it touches)");
+  const int articular_colour = votes[0] >= votes[1] ? 0 : 1;
 
   // Assemble the classification and the articular mesh.
   std::vector<CartilageFace> faces(static_cast<size_t>(num_triangles), CartilageFace::kRim);

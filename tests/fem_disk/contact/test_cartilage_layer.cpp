@@ -39,8 +39,8 @@ TEST(CartilageLayer, ConvexCapFacingOutwardHasTheOuterFaceArticular) {
   const double cap_factor = 2 * M_PI * (1 - std::cos(kHalfAngle));
   EXPECT_NEAR(layer.getArticularArea(), cap_factor * std::pow(kInner + kThickness, 2), 2e-3 * layer.getArticularArea());
   EXPECT_NEAR(layer.getBoneSideArea(), cap_factor * kInner * kInner, 2e-3 * layer.getBoneSideArea());
-  EXPECT_GT(layer.getRimArea(), 0);
-  EXPECT_LT(layer.getRimArea(), 0.02 * layer.getArticularArea());
+  // The rim band: 2π R sin α × h.
+  EXPECT_NEAR(layer.getRimArea(), 2 * M_PI * kInner * std::sin(kHalfAngle) * kThickness, 0.05 * layer.getRimArea());
   int rim = 0;
   for (CartilageFace f : layer.getShellFaces()) rim += f == CartilageFace::kRim;
   EXPECT_EQ(rim, 2 * 120);

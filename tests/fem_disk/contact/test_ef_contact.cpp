@@ -31,7 +31,7 @@ ElasticFoundationLaw makeLaw() {
 // concave socket (joint inside, nodes penetrate from outside the polyhedron: face, edge and vertex
 // features).
 CartilageLayer makeLayer(bool socket) {
-  TriMesh sphere = makeIcosphere(kRadius, 2);
+  TriMesh sphere = makeIcosphere(kRadius, socket ? 1 : 2);  // coarse socket: wide edge / vertex regions
   if (socket) sphere.triangles.row(1).swap(sphere.triangles.row(2));
   return CartilageLayer::fromArticularSurface(sphere, kH, socket ? "socket" : "ball");
 }
@@ -43,27 +43,62 @@ RigidPose makePose() {
   return pose;
 }
 
-// N nodes in the body frame at random directions, at signed depths in (−0.3h, 0.9h) from the
-// sphere (about 3/4 penetrating), mapped to the world; random areas.
+// N nodes in the body frame, by thirds: behind a random point inside a random articular triangle
+// (along its normal), behind a random point of one of its edges (along a random direction of the
+// edge's normal wedge), and behind one of its vertices (along the vertex pseudo-normal), at depths
+// in (−0.3h, 0.9h) (about 3/4 penetrate); mapped to the world; random areas.
 struct NodeCloud {
   EfNodeSurface nodes;
   Eigen::VectorXd x;
 };
-NodeCloud makeNodes(bool socket, int count, const RigidPose& pose, unsigned seed) {
+NodeCloud makeNodes(const CartilageLayer& layer, int count, const RigidPose& pose, unsigned seed) {
   std::mt19937 rng(seed);
-  std::normal_distribution<double> gauss;
-  std::uniform_real_distribution<double> depth(-0.3 * kH, 0.9 * kH), area(1e-7, 3e-7);
+  const TriMesh& mesh = layer.getArticularSurface();
+  std::uniform_int_distribution<int> pick(0, mesh.numTriangles() - 1), corner(0, 2);
+  std::uniform_real_distribution<double> unit(0.05, 0.95), mix(0.2, 5.0), depth(-0.3 * kH, 0.9 * kH),
+      area(1e-7, 3e-7);
   NodeCloud cloud;
   cloud.x.resize(3 * count);
   cloud.nodes.tributary_area_m2.resize(static_cast<size_t>(count));
   for (int i = 0; i < count; ++i) {
-    const Eigen::Vector3d u = Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)).normalized();
-    // the icosphere's faces lie inside the sphere by up to ~1.3% of R: start from a face-ish radius
-    const double radius = 0.992 * kRadius + (socket ? 1 : -1) * depth(rng);
-    cloud.x.segment<3>(3 * i) = pose.rotation * (radius * u) + pose.translation;
+    const int t = pick(rng), k = corner(rng);
+    const Eigen::Vector3d a = mesh.vertices.col(mesh.triangles(k, t));
+    const Eigen::Vector3d b = mesh.vertices.col(mesh.triangles((k + 1) % 3, t));
+    const Eigen::Vector3d c = mesh.vertices.col(mesh.triangles((k + 2) % 3, t));
+    const Eigen::Vector3d n = layer.getTriangleNormals().col(t);
+    Eigen::Vector3d q, m;
+    if (i % 3 == 0) {
+      double u = unit(rng), v = unit(rng);
+      if (u + v > 1) u = 1 - u, v = 1 - v;
+      q = a + u * (b - a) + v * (c - a);
+      m = n;
+    } else if (i % 3 == 1) {
+      q = a + unit(rng) * (b - a);
+      const Eigen::Vector3d e = layer.getEdgeNormals().col(3 * t + k);
+      const Eigen::Vector3d other = 2 * e.dot(n) * e - n;  // the neighbour's normal
+      m = (n + mix(rng) * other).normalized();
+    } else {  // off the exact pseudo-normal, so that no node sits on a medial axis
+      q = a;
+      const Eigen::Vector3d tilt(mix(rng) - 2.6, mix(rng) - 2.6, mix(rng) - 2.6);
+      m = (layer.getVertexNormals().col(mesh.triangles(k, t)) + 0.05 * tilt).normalized();
+    }
+    const Eigen::Vector3d y = q - depth(rng) * m;
+    cloud.x.segment<3>(3 * i) = pose.rotation * y + pose.translation;
     cloud.nodes.tributary_area_m2[static_cast<size_t>(i)] = area(rng);
   }
   return cloud;
+}
+
+// The class of a closest feature (0 face, 1 edge, 2 vertex). Equidistant triangles sharing an edge
+// or a vertex may be returned in either order, so stability is judged on the class and the point.
+int featureClass(signed char feature) {
+  const auto f = static_cast<TriangleFeature>(feature);
+  return f == TriangleFeature::kFace ? 0 : (f >= TriangleFeature::kEdgeAB ? 1 : 2);
+}
+bool sameContact(const EfContactData& a, const EfContactData& b, size_t i) {
+  if (a.in_contact[i] != b.in_contact[i] || featureClass(a.feature[i]) != featureClass(b.feature[i])) return false;
+  const Eigen::Map<const Eigen::Vector3d> qa(&a.closest_point[3 * i]), qb(&b.closest_point[3 * i]);
+  return (qa - qb).norm() < 1e-8;
 }
 
 Eigen::VectorXd collectForces(const EfContactData& d) {
@@ -90,7 +125,7 @@ TEST_P(EfContactJacobian, NodeBlocksAndBodyWrenchMatchFiniteDifferences) {
   const CartilageLayer layer = makeLayer(socket);
   const ElasticFoundationLaw law = makeLaw();
   const RigidPose pose = makePose();
-  const NodeCloud cloud = makeNodes(socket, 60, pose, socket ? 11u : 5u);
+  const NodeCloud cloud = makeNodes(layer, 60, pose, socket ? 11u : 5u);
   const EfContactOptions options;
   EfContactData base;
   calcEfContact(layer, law, cloud.nodes, pose, cloud.x, Eigen::VectorXd(), RigidTwist(), options, &base);
@@ -103,9 +138,7 @@ TEST_P(EfContactJacobian, NodeBlocksAndBodyWrenchMatchFiniteDifferences) {
         EfContactData d;
         calcEfContact(layer, law, cloud.nodes, pose, x, Eigen::VectorXd(), RigidTwist(), options, &d);
         for (size_t i = 0; i < 60; ++i) {
-          if (d.triangle[i] != base.triangle[i] || d.feature[i] != base.feature[i] || d.in_contact[i] != base.in_contact[i]) {
-            unstable[i] = 1;
-          }
+          if (!sameContact(d, base, i)) unstable[i] = 1;
         }
         return collectForces(d);
       },
@@ -123,7 +156,7 @@ TEST_P(EfContactJacobian, NodeBlocksAndBodyWrenchMatchFiniteDifferences) {
       continue;
     }
     const auto feature = static_cast<TriangleFeature>(base.feature[static_cast<size_t>(i)]);
-    ++checked[feature == TriangleFeature::kFace ? 0 : (feature >= TriangleFeature::kEdgeAB ? 1 : 2)];
+    ++checked[featureClass(base.feature[static_cast<size_t>(i)])];
     EXPECT_LT(test::relativeError(block, analytic), 2e-5) << "node " << i << " feature " << int(feature) << "\n"
                                                           << block << "\n" << analytic;
     // Off-diagonal node blocks vanish: f_i depends on x_i only.
@@ -149,7 +182,7 @@ TEST_P(EfContactJacobian, RigidPoseBlocksMatchFiniteDifferences) {
   const CartilageLayer layer = makeLayer(socket);
   const ElasticFoundationLaw law = makeLaw();
   const RigidPose pose = makePose();
-  const NodeCloud cloud = makeNodes(socket, 60, pose, socket ? 21u : 3u);
+  const NodeCloud cloud = makeNodes(layer, 60, pose, socket ? 21u : 3u);
   const EfContactOptions options;
   EfContactData base;
   calcEfContact(layer, law, cloud.nodes, pose, cloud.x, Eigen::VectorXd(), RigidTwist(), options, &base);
@@ -160,7 +193,7 @@ TEST_P(EfContactJacobian, RigidPoseBlocksMatchFiniteDifferences) {
       [&](const Eigen::VectorXd& xi) {
         EfContactData d;
         calcEfContact(layer, law, cloud.nodes, perturb(pose, xi), cloud.x, Eigen::VectorXd(), RigidTwist(), options, &d);
-        changed = changed || d.triangle != base.triangle || d.feature != base.feature || d.in_contact != base.in_contact;
+        for (size_t i = 0; i < 60; ++i) changed = changed || !sameContact(d, base, i);
         return collectForces(d);
       },
       Eigen::VectorXd::Zero(6), 1e-10);
@@ -184,7 +217,7 @@ TEST_P(EfContactJacobian, DampingVelocityBlocksMatchFiniteDifferences) {
   const CartilageLayer layer = makeLayer(socket);
   const ElasticFoundationLaw law = makeLaw();
   const RigidPose pose = makePose();
-  const NodeCloud cloud = makeNodes(socket, 40, pose, 8u);
+  const NodeCloud cloud = makeNodes(layer, 40, pose, 8u);
   std::mt19937 rng(2);
   std::uniform_real_distribution<double> unit(-1, 1);
   Eigen::VectorXd v(120);
@@ -220,6 +253,10 @@ TEST_P(EfContactJacobian, DampingVelocityBlocksMatchFiniteDifferences) {
     ++damped;
     EXPECT_LT(test::relativeError(by_v.block<3, 3>(3 * i, 3 * i), C), 1e-6) << i;
     EXPECT_LT(test::relativeError(by_twist.block<3, 6>(3 * i, 0), B), 1e-6) << i;
+    if (C.norm() == 0) {  // the damping was limited so as not to pull: no net force, no damping derivative
+      EXPECT_EQ(Eigen::Map<const Eigen::Vector3d>(&base.force[3 * static_cast<size_t>(i)]).norm(), 0.0) << i;
+      continue;
+    }
     EXPECT_NEAR(C.trace(), -175.0, 1e-9);  // −D n nᵀ
   }
   EXPECT_GT(damped, 10);
@@ -235,7 +272,7 @@ TEST(EfContact, NewtonsThirdLawForForceAndMoment) {
   const CartilageLayer layer = makeLayer(true);
   const ElasticFoundationLaw law = makeLaw();
   const RigidPose pose = makePose();
-  const NodeCloud cloud = makeNodes(true, 200, pose, 99u);
+  const NodeCloud cloud = makeNodes(layer, 200, pose, 99u);
   Eigen::VectorXd v = Eigen::VectorXd::Constant(600, 3e-5);
   EfContactData d;
   calcEfContact(layer, law, cloud.nodes, pose, cloud.x, v, RigidTwist(), EfContactOptions(), &d);
@@ -280,8 +317,8 @@ TEST(EfContact, SharedPenetratingAreaIsTheRegionAreaOverItsNodes) {
     ASSERT_EQ(d.in_contact[static_cast<size_t>(k)] != 0, expected) << k;
     if (expected) ++(xk < s ? left : right);
   }
-  const double width = 2 * half;
-  const double left_area = width * (s - x0 + half), right_area = width * (half - s - x0);
+  const double width = 2 * half, slope_factor = std::sqrt(1 + alpha * alpha);  // the strips are tilted
+  const double left_area = slope_factor * width * (s - x0 + half), right_area = slope_factor * width * (half - s - x0);
   for (int k = 0; k < grid.numVertices(); ++k) {
     if (!d.in_contact[static_cast<size_t>(k)]) continue;
     const double expected = grid.vertices(0, k) < s ? left_area / left : right_area / right;
@@ -315,7 +352,7 @@ TEST(EfContact, WarmStartGivesTheSameAnswer) {
   const CartilageLayer layer = makeLayer(true);
   const ElasticFoundationLaw law = makeLaw();
   const RigidPose pose = makePose();
-  const NodeCloud cloud = makeNodes(true, 100, pose, 4u);
+  const NodeCloud cloud = makeNodes(layer, 100, pose, 4u);
   EfContactData warm, cold;
   EfContactOptions no_hint;
   no_hint.warm_start = false;

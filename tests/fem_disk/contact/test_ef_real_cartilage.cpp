@@ -51,7 +51,7 @@ class RealCartilage : public ::testing::TestWithParam<Pairing> {
 TEST_P(RealCartilage, FacesAreClassifiedAndTheDiskPenetrationMatchesTheReadme) {
   const TriMesh shell = readMetres(GetParam().cartilage);
   const TriMesh disk = readMetres(GetParam().disk);
-  const CartilageLayer layer = CartilageLayer::fromClosedShell(shell, calcCentroid(disk), GetParam().cartilage);
+  const CartilageLayer layer = CartilageLayer::fromClosedShell(shell, disk.vertices, GetParam().cartilage);
   const double total = calcSurfaceArea(shell);
   std::printf("%s: articular %.1f mm², bone side %.1f mm², rim %.1f mm² (of %.1f); 2V/A %.4f mm, median ray %.4f mm\n",
               GetParam().cartilage, layer.getArticularArea() * 1e6, layer.getBoneSideArea() * 1e6,
@@ -85,8 +85,18 @@ TEST_P(RealCartilage, FacesAreClassifiedAndTheDiskPenetrationMatchesTheReadme) {
     EXPECT_NEAR(deepest * 1e3, GetParam().expected_extreme_mm, 0.01);
     EXPECT_NEAR(mean_depth * 1e3, 0.062, 0.01);
   } else {
+    // The README's clearance is the smallest disk-vertex to cartilage-vertex distance; the distance
+    // to the articular surface can only be smaller (and is what the EF law sees).
+    double vertex_distance = std::numeric_limits<double>::infinity();
+    for (int i = 0; i < disk.numVertices(); ++i) {
+      vertex_distance = std::min(vertex_distance, (shell.vertices.colwise() - disk.vertices.col(i)).colwise().norm().minCoeff());
+    }
+    std::printf("  smallest vertex-to-vertex distance %.4f mm (README %.3f mm)\n", vertex_distance * 1e3,
+                GetParam().expected_extreme_mm);
     EXPECT_EQ(data.num_contacts, 0);
-    EXPECT_NEAR(closest_outside * 1e3, GetParam().expected_extreme_mm, 0.005);
+    EXPECT_NEAR(vertex_distance * 1e3, GetParam().expected_extreme_mm, 0.0015);
+    EXPECT_LE(closest_outside, vertex_distance);
+    EXPECT_GT(closest_outside, 0.0);
   }
   EXPECT_NEAR(data.max_penetration_m, std::max(deepest, 0.0), 1e-15);
 }
@@ -117,7 +127,7 @@ TEST(RealCartilageTiming, OneFullContactEvaluationOfTheLeftDisk) {
   const TriMesh shell = readMetres("cartilage_mandible_left.obj");
   const TriMesh disk = readMetres("disc_left.obj");
   const auto build_start = std::chrono::steady_clock::now();
-  const CartilageLayer layer = CartilageLayer::fromClosedShell(shell, calcCentroid(disk), "cartilage_mandible_left.obj");
+  const CartilageLayer layer = CartilageLayer::fromClosedShell(shell, disk.vertices, "cartilage_mandible_left.obj");
   const double build_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - build_start).count();
   const ElasticFoundationLaw law{ElasticFoundationParameters()};

@@ -20,13 +20,17 @@
 ///     normal is roughly opposite (n_i·n_j ≤ −0.5): the two are opposite sides of the layer.
 ///     Rim triangles (the 0.4 mm band around the layer's edge, whose normals are tangent to the
 ///     mid-surface) fail this test.
-///  3. The face triangles fall into edge-connected components; the rim separates the two faces.
-///     Components are 2-coloured through the ray pairs (a component's partners lie on the other
-///     face). If a component pairs with itself (the faces are connected, i.e. the rim was not
-///     detected) the build fails rather than guess.
-///  4. The colour whose outward normals point towards a given point of the joint space (e.g. the
-///     disk's centroid) — area-weighted Σ A n·(P − c)/|P − c| — is the articular face; the other
-///     is the bone side. A shell's outward normal on the articular face points into the joint.
+///  3. The face triangles fall into components connected through edges whose two normals differ
+///     by less than 90°: a rounded rim (step 2) or the crease of a tapered, knife-like margin (the
+///     lineage's shells) separates the two faces. Components are 2-coloured through the ray pairs
+///     (a component's partners lie on the other face). If a component pairs with itself (the faces
+///     are connected) the build fails rather than guess.
+///  4. Points known to lie on the joint side (e.g. the surface nodes of the disk that touches the
+///     layer) vote: each for the colour of the shell triangle nearest to it, provided it lies on
+///     that triangle's outer side. The majority colour is the articular face, the other the bone
+///     side; the shell's outward normal on the articular face points into the joint. (A single
+///     point such as the disk's centroid is not enough in general: a cap-shaped disk's centroid
+///     can lie under the condyle's surface — the lineage's left disk's does.)
 /// Components that no ray pairs with are rim. Verified on the four lineage shells (tests): the two
 /// faces have nearly equal areas and the disk nodes lie 0.02–0.03 mm off the articular face.
 
@@ -54,14 +58,14 @@ class CartilageLayer {
   /// Builds a layer from a closed, thin-shell cartilage mesh (outward oriented, in the body frame).
   /// @param shell the closed shell, e.g. `cartilage_mandible_left.obj` after mm → m and the file →
   ///        body transform.
-  /// @param joint_space_point a point on the joint side of the layer (e.g. the centroid of the disk
-  ///        that contacts it), same frame and units; decides which face is articular.
+  /// @param joint_side_points 3×P points on the joint side of the layer (e.g. the surface nodes of
+  ///        the disk that contacts it), same frame and units; they decide which face is articular.
   /// @param source names the mesh (its file) in error messages.
   /// @throws InputError(source, ...) if the shell is not a closed, consistently oriented
   ///         edge-manifold surface (requireClosedManifold), is inward oriented (volume ≤ 0), or its
   ///         two faces cannot be separated (see the file comment), or the joint-space point is on
   ///         the bone side of both faces.
-  static CartilageLayer fromClosedShell(const TriMesh& shell, const Eigen::Vector3d& joint_space_point,
+  static CartilageLayer fromClosedShell(const TriMesh& shell, const Eigen::Matrix3Xd& joint_side_points,
                                         const std::string& source);
 
   /// Builds a layer whose articular face is `surface` (open or closed), of thickness `thickness`
