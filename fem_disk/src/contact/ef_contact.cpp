@@ -181,7 +181,14 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
   if (damped) requirePositions(v, num_nodes, "the node velocities v");
   const size_t n = static_cast<size_t>(num_nodes);
   EfContactData& d = *data;
-  if (d.triangle.size() != n) d.triangle.assign(n, -1);
+  const bool reuse = options.warm_start && d.layer_identity == &layer && d.triangle.size() == n &&
+                     d.query_point_body.size() == 3 * n && d.clearance_bound_m.size() == n;
+  if (!reuse) {
+    d.triangle.assign(n, -1);
+    d.query_point_body.assign(3 * n, 0.0);
+    d.clearance_bound_m.assign(n, 0.0);
+    d.layer_identity = &layer;
+  }
   d.feature.assign(n, static_cast<signed char>(TriangleFeature::kFace));
   d.penetration_m.assign(n, -std::numeric_limits<double>::infinity());
   d.in_contact.assign(n, 0);
@@ -208,8 +215,10 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
   d.max_pressure_pa = 0;
   d.max_penetration_m = 0;
   d.num_clamped = 0;
+  d.num_queries = 0;
 
   const double search = options.search_distance_m > 0 ? options.search_distance_m : 2 * law.getThickness();
+  const double cull_radius = search + (options.cull_margin_m > 0 ? options.cull_margin_m : search);
   const Eigen::Matrix3d& R = pose.rotation;
   const Eigen::Vector3d& p = pose.translation;
   std::vector<Eigen::Matrix3d> normal_derivative(n, Eigen::Matrix3d::Zero());  // world, in-contact nodes
@@ -218,12 +227,19 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
   for (size_t i = 0; i < n; ++i) {
     const Eigen::Vector3d xi = x.segment<3>(static_cast<Eigen::Index>(3 * i));
     const Eigen::Vector3d y = R.transpose() * (xi - p);
-    const int hint = options.warm_start ? d.triangle[i] : -1;
-    const NodeQuery q = queryNode(layer, y, hint, search);
-    d.triangle[i] = q.triangle;
+    Eigen::Map<Eigen::Vector3d> last_query(&d.query_point_body[3 * i]);
+    if (reuse && d.clearance_bound_m[i] - (y - last_query).norm() > search) continue;  // culled: still far
+    const int hint = reuse ? d.triangle[i] : -1;
+    const NodeQuery q = queryNode(layer, y, hint, cull_radius);
+    ++d.num_queries;
+    last_query = y;
+    // A lower bound on the distance for the culling test; none for a penetrating node (it must be
+    // queried every time, however deep).
+    d.clearance_bound_m[i] = q.triangle < 0 ? cull_radius : std::max(-q.penetration, 0.0);
+    if (q.triangle >= 0) d.triangle[i] = q.triangle;
+    if (q.triangle < 0 || std::abs(q.penetration) > search) continue;  // beyond the search distance
     d.feature[i] = static_cast<signed char>(q.feature);
     d.penetration_m[i] = q.penetration;
-    if (q.triangle < 0) continue;
     Eigen::Map<Eigen::Vector3d>(&d.closest_point[3 * i]) = R * q.closest + p;
     Eigen::Map<Eigen::Vector3d>(&d.normal[3 * i]) = R * q.normal;
     if (q.penetration > 0) {

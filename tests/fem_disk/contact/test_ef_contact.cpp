@@ -365,6 +365,43 @@ TEST(EfContact, WarmStartGivesTheSameAnswer) {
   EXPECT_EQ(warm.num_contacts, cold.num_contacts);
 }
 
+TEST(EfContact, MotionCullingIsExactAndSkipsFarNodes) {
+  // Nodes scattered through a box around the ball (most far from it), moving randomly and with
+  // the body over 30 steps: every warm evaluation equals a cold one.
+  const CartilageLayer layer = makeLayer(false);
+  const ElasticFoundationLaw law = makeLaw();
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> box(-1.3 * kRadius, 1.3 * kRadius), step(-0.1e-3, 0.1e-3);
+  const int count = 400;
+  Eigen::VectorXd x(3 * count);
+  for (int k = 0; k < 3 * count; ++k) x[k] = box(rng);
+  for (int i = 0; i < count / 2; ++i) {  // half of them near the surface
+    x.segment<3>(3 * i) = (0.992 * kRadius + 2 * step(rng)) * x.segment<3>(3 * i).normalized();
+  }
+  EfNodeSurface nodes;
+  nodes.tributary_area_m2.assign(static_cast<size_t>(count), 2e-7);
+  EfContactOptions cold_options;
+  cold_options.warm_start = false;
+  EfContactData warm;
+  RigidPose pose;
+  int queries = 0, contacts = 0;
+  for (int s = 0; s < 30; ++s) {
+    for (int k = 0; k < 3 * count; ++k) x[k] += step(rng);
+    pose.translation += Eigen::Vector3d(step(rng), step(rng), step(rng));
+    pose.rotation = Eigen::AngleAxisd(0.01 * s, Eigen::Vector3d(0, 0, 1)).toRotationMatrix();
+    EfContactData cold;
+    calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), EfContactOptions(), &warm);
+    calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), cold_options, &cold);
+    ASSERT_EQ(warm.penetration_m, cold.penetration_m) << "step " << s;
+    ASSERT_EQ(warm.force, cold.force) << "step " << s;
+    ASSERT_EQ(cold.num_queries, count);
+    queries += warm.num_queries;
+    contacts += warm.num_contacts;
+  }
+  EXPECT_GT(contacts, 30 * 20);
+  EXPECT_LT(queries, 30 * count * 3 / 4);  // the far half is mostly culled
+}
+
 TEST(EfContact, DampingNeverPulls) {
   const CartilageLayer layer = CartilageLayer::fromArticularSurface(test::makeSquareGrid(2, 1e-2, 0.0), kH, "plane");
   const ElasticFoundationLaw law = makeLaw();

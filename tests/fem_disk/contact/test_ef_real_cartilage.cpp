@@ -145,6 +145,7 @@ TEST(RealCartilageTiming, OneFullContactEvaluationOfTheLeftDisk) {
     calcEfContact(layer, law, nodes, pose, x, v, RigidTwist(), EfContactOptions(), &data);
   }
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / repeats;
+  const int warm_queries = data.num_queries;
   EfContactOptions cold;
   cold.warm_start = false;
   const auto cold_start = std::chrono::steady_clock::now();
@@ -153,9 +154,10 @@ TEST(RealCartilageTiming, OneFullContactEvaluationOfTheLeftDisk) {
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - cold_start).count() / 20;
   std::printf("left disk (%d nodes) vs left condylar cartilage (%d articular triangles): layer build %.0f ms; "
               "one contact evaluation (query + force + Jacobians + damping) %.0f µs warm, %.0f µs without hints; "
-              "%d contacts, %.3f N, contact area %.2f mm², peak %.2f MPa; load average %.2f\n",
+              "%d contacts, %d of the nodes queried (the rest culled by motion), %.3f N, contact area %.2f mm², "
+              "peak %.2f MPa; load average %.2f\n",
               nodes.numNodes(), layer.getArticularSurface().numTriangles(), build_ms, us, cold_us, data.num_contacts,
-              data.total_normal_force_n, data.contact_area_m2 * 1e6, data.max_pressure_pa * 1e-6, readLoadAverage());
+              warm_queries, data.total_normal_force_n, data.contact_area_m2 * 1e6, data.max_pressure_pa * 1e-6, readLoadAverage());
   EXPECT_GT(data.num_contacts, 50);
   EXPECT_LT(data.max_penetration_m, 0.4e-3);
 }

@@ -99,17 +99,25 @@ struct EfContactOptions {
   /// [m]; ≤ 0 means 2 h (twice the law's thickness). Penetrations up to it are resolved.
   double search_distance_m = 0;
   bool compute_jacobians = true;
-  /// Reuse the previous evaluation's triangles as BVH hints (warm start). The answer does not
-  /// depend on it (exact queries), only the speed.
+  /// Reuse the previous evaluation's data (same layer, same nodes) to go faster; the answer does
+  /// not depend on it (exact queries), only the speed:
+  ///  - the previous triangles are the BVH hints;
+  ///  - motion culling: a node whose last query found the articular face farther than
+  ///    c = search + cull_margin (or found nothing within c) is not queried again while its
+  ///    body-frame position stays within c − search of that query point, since it then cannot
+  ///    be within the search distance (triangle inequality).
   bool warm_start = true;
+  /// The extra query radius that buys the motion culling [m]; ≤ 0 means the search distance.
+  double cull_margin_m = 0;
 };
 
 /// Results of one evaluation, flat per-node arrays (N = number of nodes). Mutable per-step data.
 struct EfContactData {
   // Per node (query).
-  std::vector<int> triangle;              ///< [N] closest articular triangle, −1 beyond the search distance
+  std::vector<int> triangle;              ///< [N] closest articular triangle (the next hint), −1 if none was found
   std::vector<signed char> feature;       ///< [N] TriangleFeature of the closest point (as int)
-  std::vector<double> penetration_m;      ///< [N] signed d_i [m]: > 0 penetrating; −distance outside; −∞ not found
+  /// [N] signed d_i [m]: > 0 penetrating, −distance outside within the search distance, −∞ beyond it
+  std::vector<double> penetration_m;
   std::vector<unsigned char> in_contact;  ///< [N] 1 if d_i > 0
   std::vector<double> closest_point;      ///< [3N] q_i, world [m]
   std::vector<double> normal;             ///< [3N] n_i, world, unit, out of the layer (valid where in_contact)
@@ -136,6 +144,13 @@ struct EfContactData {
   double max_pressure_pa = 0;
   double max_penetration_m = 0;
   int num_clamped = 0;              ///< penetrating nodes beyond the law's clamp d_c
+  int num_queries = 0;              ///< BVH queries made (N minus the nodes culled by motion)
+
+  // Warm-start state (motion culling): the body-frame point of each node's last query and a lower
+  // bound on its distance from the articular face there [m] (0: no bound); the layer it refers to.
+  std::vector<double> query_point_body;
+  std::vector<double> clearance_bound_m;
+  const void* layer_identity = nullptr;
 
   /// 6×3 ∂(F, M)/∂x_i of the body wrench w.r.t. node i: [−J_i; −[r_i]× J_i + [f_i]×].
   /// (Derived on demand from the stored blocks; requires the positions of the last evaluation.)
