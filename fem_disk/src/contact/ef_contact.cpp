@@ -192,6 +192,7 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
   d.feature.assign(n, static_cast<signed char>(TriangleFeature::kFace));
   d.penetration_m.assign(n, -std::numeric_limits<double>::infinity());
   d.in_contact.assign(n, 0);
+  d.queried.assign(n, 0);
   d.closest_point.assign(3 * n, 0.0);
   d.normal.assign(3 * n, 0.0);
   d.area_m2.assign(n, 0.0);
@@ -219,6 +220,7 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
 
   const double search = options.search_distance_m > 0 ? options.search_distance_m : 2 * law.getThickness();
   const double cull_radius = search + (options.cull_margin_m > 0 ? options.cull_margin_m : search);
+  const bool cull_outside = options.cull_outside_nodes && options.area_mode == EfAreaMode::kTributary;
   const Eigen::Matrix3d& R = pose.rotation;
   const Eigen::Vector3d& p = pose.translation;
   std::vector<Eigen::Matrix3d> normal_derivative(n, Eigen::Matrix3d::Zero());  // world, in-contact nodes
@@ -228,10 +230,18 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
     const Eigen::Vector3d xi = x.segment<3>(static_cast<Eigen::Index>(3 * i));
     const Eigen::Vector3d y = R.transpose() * (xi - p);
     Eigen::Map<Eigen::Vector3d> last_query(&d.query_point_body[3 * i]);
-    if (reuse && d.clearance_bound_m[i] - (y - last_query).norm() > search) continue;  // culled: still far
+    if (reuse) {
+      const double clearance = d.clearance_bound_m[i] - (y - last_query).norm();  // ≤ the current distance
+      if (clearance > search) continue;  // culled: still beyond the search distance
+      if (cull_outside && clearance > 0) {  // culled: cannot have reached the surface yet
+        d.penetration_m[i] = -clearance;
+        continue;
+      }
+    }
     const int hint = reuse ? d.triangle[i] : -1;
     const NodeQuery q = queryNode(layer, y, hint, cull_radius);
     ++d.num_queries;
+    d.queried[i] = 1;
     last_query = y;
     // A lower bound on the distance for the culling test; none for a penetrating node (it must be
     // queried every time, however deep).

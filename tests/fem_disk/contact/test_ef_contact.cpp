@@ -361,7 +361,19 @@ TEST(EfContact, WarmStartGivesTheSameAnswer) {
   moved.array() += 1e-6;
   calcEfContact(layer, law, cloud.nodes, pose, moved, Eigen::VectorXd(), RigidTwist(), EfContactOptions(), &warm);
   calcEfContact(layer, law, cloud.nodes, pose, moved, Eigen::VectorXd(), RigidTwist(), no_hint, &cold);
-  for (size_t i = 0; i < 100; ++i) EXPECT_DOUBLE_EQ(warm.penetration_m[i], cold.penetration_m[i]);
+  EXPECT_EQ(warm.in_contact, cold.in_contact);
+  EXPECT_EQ(warm.force, cold.force);
+  for (size_t i = 0; i < 100; ++i) {
+    if (warm.queried[i]) EXPECT_DOUBLE_EQ(warm.penetration_m[i], cold.penetration_m[i]);
+    else EXPECT_GE(warm.penetration_m[i], cold.penetration_m[i]);  // a culled clear node: a bound
+  }
+  // Without culling inside the search distance, every signed distance is exact.
+  EfContactOptions hints_only;
+  hints_only.cull_outside_nodes = false;
+  EfContactData exact;
+  calcEfContact(layer, law, cloud.nodes, pose, cloud.x, Eigen::VectorXd(), RigidTwist(), hints_only, &exact);
+  calcEfContact(layer, law, cloud.nodes, pose, moved, Eigen::VectorXd(), RigidTwist(), hints_only, &exact);
+  for (size_t i = 0; i < 100; ++i) EXPECT_DOUBLE_EQ(exact.penetration_m[i], cold.penetration_m[i]);
   EXPECT_EQ(warm.num_contacts, cold.num_contacts);
 }
 
@@ -382,7 +394,7 @@ TEST(EfContact, MotionCullingIsExactAndSkipsFarNodes) {
   nodes.tributary_area_m2.assign(static_cast<size_t>(count), 2e-7);
   EfContactOptions cold_options;
   cold_options.warm_start = false;
-  EfContactData warm;
+  EfContactData warm, warm_shared;
   RigidPose pose;
   int queries = 0, contacts = 0;
   for (int s = 0; s < 30; ++s) {
@@ -392,14 +404,31 @@ TEST(EfContact, MotionCullingIsExactAndSkipsFarNodes) {
     EfContactData cold;
     calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), EfContactOptions(), &warm);
     calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), cold_options, &cold);
-    ASSERT_EQ(warm.penetration_m, cold.penetration_m) << "step " << s;
+    ASSERT_EQ(warm.in_contact, cold.in_contact) << "step " << s;
     ASSERT_EQ(warm.force, cold.force) << "step " << s;
+    ASSERT_EQ(warm.node_stiffness, cold.node_stiffness) << "step " << s;
     ASSERT_EQ(cold.num_queries, count);
+    for (int i = 0; i < count; ++i) {
+      const size_t k = static_cast<size_t>(i);
+      if (warm.queried[k]) {
+        ASSERT_EQ(warm.penetration_m[k], cold.penetration_m[k]) << "step " << s << " node " << i;
+      } else {  // culled clear node: an upper bound of its (negative) signed distance, or −∞ if far
+        ASSERT_LE(cold.penetration_m[k], warm.penetration_m[k]) << "step " << s << " node " << i;
+        ASSERT_LT(warm.penetration_m[k], 0.0);
+      }
+    }
+    // Shared-area mode queries every node within reach: identical to cold.
+    EfContactOptions shared = EfContactOptions(), shared_cold = cold_options;
+    shared.area_mode = shared_cold.area_mode = EfAreaMode::kSharedPenetrating;
+    EfContactData cold_shared;
+    calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), shared, &warm_shared);
+    calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), shared_cold, &cold_shared);
+    ASSERT_EQ(warm_shared.penetration_m, cold_shared.penetration_m) << "step " << s;
     queries += warm.num_queries;
     contacts += warm.num_contacts;
   }
   EXPECT_GT(contacts, 30 * 20);
-  EXPECT_LT(queries, 30 * count * 3 / 4);  // the far half is mostly culled
+  EXPECT_LT(queries, 30 * count * 3 / 4);  // the far half and the clear near nodes are mostly culled
 }
 
 TEST(EfContact, DampingNeverPulls) {

@@ -146,6 +146,21 @@ TEST(RealCartilageTiming, OneFullContactEvaluationOfTheLeftDisk) {
   }
   const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count() / repeats;
   const int warm_queries = data.num_queries;
+  // Moving: the condyle oscillates by ±0.2 mm about the pressed pose at 10 mm/s (0.01 mm per 1 ms
+  // step), so culled nodes keep coming back into reach.
+  const Eigen::Vector3d approach = pose.translation.normalized();
+  int moving_queries = 0;
+  const auto moving_start = std::chrono::steady_clock::now();
+  for (int k = 0; k < repeats; ++k) {
+    RigidPose moved = pose;
+    const int phase = k % 80;
+    moved.translation += 0.01e-3 * (phase < 40 ? phase - 20 : 60 - phase) * approach;
+    calcEfContact(layer, law, nodes, moved, x, v, RigidTwist(), EfContactOptions(), &data);
+    moving_queries += data.num_queries;
+  }
+  const double moving_us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - moving_start).count() / repeats;
+  calcEfContact(layer, law, nodes, pose, x, v, RigidTwist(), EfContactOptions(), &data);
   EfContactOptions cold;
   cold.warm_start = false;
   const auto cold_start = std::chrono::steady_clock::now();
@@ -153,10 +168,12 @@ TEST(RealCartilageTiming, OneFullContactEvaluationOfTheLeftDisk) {
   const double cold_us =
       std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - cold_start).count() / 20;
   std::printf("left disk (%d nodes) vs left condylar cartilage (%d articular triangles): layer build %.0f ms; "
-              "one contact evaluation (query + force + Jacobians + damping) %.0f µs warm, %.0f µs without hints; "
+              "one contact evaluation (query + force + Jacobians + damping) %.0f µs warm and static, %.0f µs warm and "
+              "moving (%.0f queries per evaluation), %.0f µs without hints; "
               "%d contacts, %d of the nodes queried (the rest culled by motion), %.3f N, contact area %.2f mm², "
               "peak %.2f MPa; load average %.2f\n",
-              nodes.numNodes(), layer.getArticularSurface().numTriangles(), build_ms, us, cold_us, data.num_contacts,
+              nodes.numNodes(), layer.getArticularSurface().numTriangles(), build_ms, us, moving_us,
+              static_cast<double>(moving_queries) / repeats, cold_us, data.num_contacts,
               warm_queries, data.total_normal_force_n, data.contact_area_m2 * 1e6, data.max_pressure_pa * 1e-6, readLoadAverage());
   EXPECT_GT(data.num_contacts, 50);
   EXPECT_LT(data.max_penetration_m, 0.4e-3);

@@ -109,6 +109,13 @@ struct EfContactOptions {
   bool warm_start = true;
   /// The extra query radius that buys the motion culling [m]; ≤ 0 means the search distance.
   double cull_margin_m = 0;
+  /// Motion culling inside the search distance too (tributary mode only): a node that was outside
+  /// the layer at distance D at its last query, and has since moved (body frame) by less than D,
+  /// cannot penetrate yet and is not queried; its penetration_m is then −(D − moved), an upper
+  /// bound of the true (negative) value, and its closest_point / normal are not refreshed. Contact
+  /// decisions, forces and Jacobians are exactly those of a full query. (Shared-area mode always
+  /// queries, as it interpolates the exact signed values of the nodes around a region.)
+  bool cull_outside_nodes = true;
 };
 
 /// Results of one evaluation, flat per-node arrays (N = number of nodes). Mutable per-step data.
@@ -116,10 +123,12 @@ struct EfContactData {
   // Per node (query).
   std::vector<int> triangle;              ///< [N] closest articular triangle (the next hint), −1 if none was found
   std::vector<signed char> feature;       ///< [N] TriangleFeature of the closest point (as int)
-  /// [N] signed d_i [m]: > 0 penetrating, −distance outside within the search distance, −∞ beyond it
+  /// [N] signed d_i [m]: > 0 penetrating, −distance outside within the search distance (or an
+  /// upper bound −(D − moved) for a node culled by cull_outside_nodes), −∞ beyond it
   std::vector<double> penetration_m;
   std::vector<unsigned char> in_contact;  ///< [N] 1 if d_i > 0
-  std::vector<double> closest_point;      ///< [3N] q_i, world [m]
+  std::vector<unsigned char> queried;     ///< [N] 1 if the node was queried in this evaluation (not culled)
+  std::vector<double> closest_point;      ///< [3N] q_i, world [m] (where queried and within the search distance)
   std::vector<double> normal;             ///< [3N] n_i, world, unit, out of the layer (valid where in_contact)
   std::vector<double> area_m2;            ///< [N] A_i used [m²] (0 where not in contact)
   std::vector<double> pressure_pa;        ///< [N] p(d_i) [Pa]
@@ -160,7 +169,9 @@ struct EfContactData {
 
 /// Evaluates the contact of the N nodes (positions `x` [3N], world, m; velocities `v` [3N] or
 /// empty for no damping) against `layer` on a body at `pose` moving with `twist`. Fills `data`
-/// (resized as needed; its `triangle` array is the warm start of the next call).
+/// (resized as needed; its triangles and culling bounds are the warm start of the next call: use
+/// one EfContactData per (layer, node set) pair; any positions may follow — e.g. Newton trial
+/// states and line-search back-steps — since the culling bounds hold by the triangle inequality).
 /// @throws InputError if x (or a non-empty v) does not have 3N finite entries, N ≠ nodes.numNodes().
 void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law, const EfNodeSurface& nodes,
                    const RigidPose& pose, const Eigen::Ref<const Eigen::VectorXd>& x,
