@@ -431,6 +431,30 @@ TEST(EfContact, MotionCullingIsExactAndSkipsFarNodes) {
   EXPECT_LT(queries, 30 * count * 3 / 4);  // the far half and the clear near nodes are mostly culled
 }
 
+TEST(EfContact, AtTheLayersMarginOnlyNodesUnderneathPenetrate) {
+  // An open square layer [−1, 1]² cm at z = 0. Beyond its edge x = 1 cm the closest point is on
+  // the boundary edge; a node counts as penetrating only within 60° of the inward normal (−z).
+  const CartilageLayer layer = CartilageLayer::fromArticularSurface(test::makeSquareGrid(4, 1e-2, 0.0), kH, "plane");
+  const ElasticFoundationLaw law = makeLaw();
+  EfNodeSurface nodes;
+  nodes.tributary_area_m2 = {1e-7, 1e-7, 1e-7};
+  Eigen::VectorXd x(9);
+  x.segment<3>(0) = Eigen::Vector3d(1e-2 + 0.1e-3, 1e-3, -0.05e-3);  // mostly beside the edge: clear
+  x.segment<3>(3) = Eigen::Vector3d(1e-2 + 0.05e-3, 1e-3, -0.2e-3);  // mostly under it: penetrating
+  x.segment<3>(6) = Eigen::Vector3d(1e-2 - 0.05e-3, 1e-3, -0.2e-3);  // under the face: penetrating
+  EfContactData d;
+  calcEfContact(layer, law, nodes, RigidPose(), x, Eigen::VectorXd(), RigidTwist(), EfContactOptions(), &d);
+  EXPECT_FALSE(d.in_contact[0]);
+  EXPECT_NEAR(d.penetration_m[0], -std::hypot(0.1e-3, 0.05e-3), 1e-15);
+  ASSERT_TRUE(d.in_contact[1]);
+  EXPECT_NEAR(d.penetration_m[1], std::hypot(0.05e-3, 0.2e-3), 1e-15);
+  const Eigen::Vector3d n1(d.normal[3], d.normal[4], d.normal[5]);
+  EXPECT_LT((n1 - Eigen::Vector3d(-0.05e-3, 0, 0.2e-3).normalized()).norm(), 1e-12);  // towards the edge
+  ASSERT_TRUE(d.in_contact[2]);
+  EXPECT_NEAR(d.penetration_m[2], 0.2e-3, 1e-15);
+  EXPECT_NEAR(d.normal[8], 1.0, 1e-15);
+}
+
 TEST(EfContact, DampingNeverPulls) {
   const CartilageLayer layer = CartilageLayer::fromArticularSurface(test::makeSquareGrid(2, 1e-2, 0.0), kH, "plane");
   const ElasticFoundationLaw law = makeLaw();
