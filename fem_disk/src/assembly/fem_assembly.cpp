@@ -51,14 +51,19 @@ struct ElementTerms {
 // any thread count: bitwise deterministic. One synchronisation point per call, so a thread
 // that loses its core to another process delays the assembly by its own share only.
 template <typename Body>
-void forEachElement(const FemModel& model, Body&& body) {
+void forEachElement(const FemModel& model, FemData* data, Body&& body) {
   const FemModel::AssemblySchedule& schedule = model.getAssemblySchedule();
   [[maybe_unused]] const int threads = std::min(threadCount(model), 2);
+  int used = 1;
 #pragma omp parallel for num_threads(threads) schedule(static, 1) if (threads > 1)
   for (int part = 0; part < 2; ++part) {
+#ifdef JAWSIM_HAVE_OPENMP
+    if (part == 0) used = omp_get_num_threads();
+#endif
     for (int e : schedule.parts[part]) body(e);
   }
   for (int e : schedule.separator) body(e);
+  data->threads_used = used;
 }
 
 void scatterElement(const FemModel& model, int e, const ElementTerms& t, AssemblyOutput what,
@@ -78,7 +83,7 @@ void assembleElementFormulation(const FemModel& model, const Eigen::VectorXd& x,
                                 FemData* data, std::vector<char>* invalid) {
   const Material& material = model.getMaterial();
   const TetMesh& mesh = model.getRestMesh();
-  forEachElement(model, [&](int e) {
+  forEachElement(model, data, [&](int e) {
     const Matrix34d xe = gatherNodes(mesh, x, e);
     const Matrix43d& G = model.getShapeGradients()[e];
     const double V = model.getRestVolumes()[e];
@@ -165,7 +170,7 @@ void assembleNodalFormulation(const FemModel& model, const Eigen::VectorXd& x, A
   }
 
   // Element stage: isochoric terms plus the averaged nodal pressure acting on the element volume.
-  forEachElement(model, [&](int e) {
+  forEachElement(model, data, [&](int e) {
     const Matrix34d xe = gatherNodes(mesh, x, e);
     const Matrix43d& G = model.getShapeGradients()[e];
     const double V = model.getRestVolumes()[e];
@@ -292,9 +297,7 @@ std::vector<Eigen::Matrix3d> calcElementCauchyStress(const FemModel& model, cons
     const auto& material = static_cast<const UncoupledMaterial&>(model.getMaterial());
     const Eigen::VectorXd J_node = calcNodalVolumeRatio(model, J);
     for (int e = 0; e < num_elements; ++e) {
-      Eigen::Matrix3d P;
-      Matrix9d A;
-      material.calcIsochoricStressAndTangent(F[e], &P, &A);
+      const Eigen::Matrix3d P = material.calcIsochoricStress(F[e]);
       double p_bar = 0;
       for (int a = 0; a < 4; ++a) p_bar += 0.25 * material.getVolumetricEnergy().calcPressure(J_node[mesh.tets(a, e)]);
       sigma[e] = P * F[e].transpose() / J[e] + p_bar * Eigen::Matrix3d::Identity();

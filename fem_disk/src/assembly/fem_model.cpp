@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 #include "jawsim/fem_disk/core/error.h"
@@ -12,13 +13,23 @@ namespace {
 
 std::string tetWhere(const std::string& where, int e) { return where + ": tet " + std::to_string(e); }
 
+// Below this relative volume (6√2 V / ℓ_max³) a tet counts as flat: its shape gradients, and
+// so its stiffness, would be meaningless.
+constexpr double kDegenerateRelativeVolume = 1e-8;
+
+std::string formatValue(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", value);
+  return text;
+}
+
 void checkInputs(const TetMesh& mesh, const Material* material, const FemModelOptions& options,
                  const std::string& where) {
   JAWSIM_THROW_UNLESS(material != nullptr, where, "no material was given", "assign a material");
   JAWSIM_THROW_UNLESS(mesh.numTets() > 0 && mesh.numNodes() >= 4, where, "the mesh has no tetrahedra",
                       "give a tetrahedral mesh (or mesh the surface first: `jawsim mesh`)");
   JAWSIM_THROW_UNLESS(std::isfinite(options.density_kg_per_m3) && options.density_kg_per_m3 > 0,
-                      where, "density " + std::to_string(options.density_kg_per_m3) +
+                      where, "density " + formatValue(options.density_kg_per_m3) +
                                  " kg/m³ is not a positive finite number",
                       "give the density in kg/m³ (soft tissue: about 1000–1200)");
   JAWSIM_THROW_UNLESS(std::isfinite(options.rayleigh_mass_per_s) && options.rayleigh_mass_per_s >= 0 &&
@@ -122,23 +133,23 @@ FemModel::FemModel(TetMesh rest_mesh, std::shared_ptr<const Material> material,
   // Rest shape data; an inverted or degenerate rest tet is an input error.
   grad_N_.resize(num_elements);
   rest_volume_.resize(num_elements);
-  double mean_edge = 0;
-  for (int e = 0; e < num_elements; ++e) {
-    mean_edge += (mesh_.nodes.col(mesh_.tets(1, e)) - mesh_.nodes.col(mesh_.tets(0, e))).norm();
-  }
-  mean_edge /= num_elements;
-  const double degenerate_volume = 1e-12 * mean_edge * mean_edge * mean_edge;
   for (int e = 0; e < num_elements; ++e) {
     const auto node = [&](int a) { return mesh_.nodes.col(mesh_.tets(a, e)); };
     const double V = calcTetShapeGradients(node(0), node(1), node(2), node(3), &grad_N_[e]);
+    // Relative volume q = 6√2 V / ℓ_max³ (1 for the regular tet): scale-free, so a sliver is
+    // judged by its shape, not by the mesh's unit.
+    double longest = 0;
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) longest = std::max(longest, (node(a) - node(b)).norm());
+    const double q = 6 * std::sqrt(2.0) * V / (longest * longest * longest);
     const std::string nodes = std::to_string(mesh_.tets(0, e)) + " " + std::to_string(mesh_.tets(1, e)) +
                               " " + std::to_string(mesh_.tets(2, e)) + " " + std::to_string(mesh_.tets(3, e));
-    JAWSIM_THROW_UNLESS(V > -degenerate_volume, tetWhere(where, e),
-                        "the tet (nodes " + nodes + ") is inverted: its rest volume is " +
-                            std::to_string(V) + " m³ < 0",
+    JAWSIM_THROW_UNLESS(q > -kDegenerateRelativeVolume, tetWhere(where, e),
+                        "the tet (nodes " + nodes + ") is inverted: its rest volume is " + formatValue(V) + " m³ < 0",
                         "swap two of its nodes to make the orientation positive, or remesh");
-    JAWSIM_THROW_UNLESS(V > degenerate_volume, tetWhere(where, e),
-                        "the tet (nodes " + nodes + ") is degenerate (zero volume)",
+    JAWSIM_THROW_UNLESS(q > kDegenerateRelativeVolume, tetWhere(where, e),
+                        "the tet (nodes " + nodes + ") is degenerate: volume " + formatValue(V) +
+                            " m³, " + formatValue(q) + " of a regular tet with its longest edge",
                         "remove the sliver or remesh with a quality bound (`jawsim mesh --min-ratio`)");
     rest_volume_[e] = V;
   }

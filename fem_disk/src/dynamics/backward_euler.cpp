@@ -124,8 +124,9 @@ StepReport BackwardEulerIntegrator::step(double h, const std::vector<int>& fixed
     report.newton_iterations = iteration + 1;
     // Converged when the correction is small relative to the velocity, or when the position
     // change it would make (h·Δv) is below round-off of the body's size (a body at rest).
-    const double relative = dv.norm() / std::max(v_new.norm(), state->v.norm());
-    if (relative <= s.options.velocity_tolerance || h * dv.norm() <= 1e-14 * s.model_size) break;
+    const double speed = std::max(v_new.norm(), state->v.norm());
+    const bool relative_small = speed > 0 && dv.norm() <= s.options.velocity_tolerance * speed;
+    if (relative_small || h * dv.norm() <= 1e-14 * s.model_size) break;
     if (iteration + 1 == max_iterations && s.options.mode == BackwardEulerMode::kFullNewton) {
       report.ok = false;
       report.failure = "backward Euler Newton did not converge in " + std::to_string(max_iterations) + " iterations";

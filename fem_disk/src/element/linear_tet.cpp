@@ -53,49 +53,4 @@ Matrix12d calcTetStiffness(const Matrix9d& A, const Matrix43d& grad_N, double V)
   return K;
 }
 
-namespace {
-Eigen::Matrix3d skew(const Eigen::Vector3d& w) {
-  Eigen::Matrix3d S;
-  S << 0, -w.z(), w.y(), w.z(), 0, -w.x(), -w.y(), w.x(), 0;
-  return S;
-}
-}  // namespace
-
-Vector12d calcTetVolumeGradient(const Eigen::Matrix<double, 3, 4>& x) {
-  // v = (x1−x0)·((x2−x0)×(x3−x0))/6; ∂v/∂x_a is the outward area vector of the opposite face / 3.
-  const Eigen::Vector3d e1 = x.col(1) - x.col(0), e2 = x.col(2) - x.col(0), e3 = x.col(3) - x.col(0);
-  Vector12d g;
-  g.segment<3>(3) = e2.cross(e3) / 6.0;
-  g.segment<3>(6) = e3.cross(e1) / 6.0;
-  g.segment<3>(9) = e1.cross(e2) / 6.0;
-  g.segment<3>(0) = -(g.segment<3>(3) + g.segment<3>(6) + g.segment<3>(9));
-  return g;
-}
-
-Matrix12d calcTetVolumeHessian(const Eigen::Matrix<double, 3, 4>& x) {
-  // In the edge variables e_k = x_k − x0: v = e1·(e2×e3)/6 is trilinear, so
-  // ∂²v/∂e1∂e2 = −[e3]×/6, ∂²v/∂e2∂e3 = −[e1]×/6, ∂²v/∂e3∂e1 = −[e2]×/6, and the x0 rows
-  // follow from translation invariance (each row and column block sums to zero).
-  const Eigen::Vector3d e1 = x.col(1) - x.col(0), e2 = x.col(2) - x.col(0), e3 = x.col(3) - x.col(0);
-  Eigen::Matrix<double, 9, 9> He = Eigen::Matrix<double, 9, 9>::Zero();
-  He.block<3, 3>(0, 3) = -skew(e3) / 6.0;
-  He.block<3, 3>(3, 6) = -skew(e1) / 6.0;
-  He.block<3, 3>(6, 0) = -skew(e2) / 6.0;
-  He.block<3, 3>(3, 0) = He.block<3, 3>(0, 3).transpose();
-  He.block<3, 3>(6, 3) = He.block<3, 3>(3, 6).transpose();
-  He.block<3, 3>(0, 6) = He.block<3, 3>(6, 0).transpose();
-  Matrix12d H = Matrix12d::Zero();
-  H.bottomRightCorner<9, 9>() = He;
-  for (int b = 1; b < 4; ++b) {
-    Eigen::Matrix3d col_sum = Eigen::Matrix3d::Zero();
-    for (int a = 1; a < 4; ++a) col_sum += H.block<3, 3>(3 * a, 3 * b);
-    H.block<3, 3>(0, 3 * b) = -col_sum;
-    H.block<3, 3>(3 * b, 0) = -col_sum.transpose();
-  }
-  Eigen::Matrix3d corner = Eigen::Matrix3d::Zero();
-  for (int b = 1; b < 4; ++b) corner += H.block<3, 3>(0, 3 * b);
-  H.block<3, 3>(0, 0) = -corner;
-  return H;
-}
-
 }  // namespace jawsim::fem

@@ -1,5 +1,6 @@
 #include "jawsim/fem_disk/solver/static_solver.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -82,7 +83,9 @@ NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& loa
   if (!predictPrescribedMotion(model, is_fixed, prescribed_increment, f_ext, &data, &solver, x)) {
     *x += prescribed_increment;  // no predictor (or it would invert an element): move the constrained DOFs alone
   }
-  step_increment = *x - x_start;
+  step_increment = *x - x_start;  // FEBio's U: the free DOFs' increment of this load step
+  for (int i = 0; i < n; ++i) if (is_fixed[i]) step_increment[i] = 0;
+  bool last_step_full = false;  // a line-search-cut step is no evidence of convergence
   for (int iteration = 0; iteration <= options.max_iterations; ++iteration) {
     calcFemState(model, *x, AssemblyOutput::kForceAndStiffness, &data);
     if (data.first_invalid_element >= 0) {
@@ -99,7 +102,8 @@ NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& loa
     if (options.test == ConvergenceTest::kJawsim) {
       const bool residual_small = report.residual_norm_n <= options.force_tolerance * force_scale ||
                                   report.residual_norm_n == 0;
-      const bool step_small = iteration > 0 && report.step_norm_m <= options.displacement_tolerance * model_size;
+      const bool step_small = iteration > 0 && last_step_full &&
+                              report.step_norm_m <= options.displacement_tolerance * model_size;
       converged = residual_small || step_small;
     } else {
       const FebioTolerances& tol = options.febio;
@@ -157,7 +161,8 @@ NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& loa
         return report;
       }
     }
-    report.line_search_cuts += halvings;
+    report.line_search_cuts += std::min(halvings, options.max_line_search_halvings);
+    last_step_full = alpha == 1;
     *x += alpha * dx;
     report.step_norm_m = alpha * dx.norm();
     if (options.test == ConvergenceTest::kFebio) {

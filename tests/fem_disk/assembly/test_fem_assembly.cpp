@@ -124,6 +124,12 @@ TEST(FemAssembly, ResultsAreBitwiseIdenticalForAnyThreadCount) {
     FemData a(serial), b(parallel);
     calcFemState(serial, x, AssemblyOutput::kForceAndStiffness, &a);
     calcFemState(parallel, x, AssemblyOutput::kForceAndStiffness, &b);
+#ifdef JAWSIM_HAVE_OPENMP
+    ASSERT_EQ(b.threads_used, 2) << "the comparison is only meaningful if two threads really ran";
+#else
+    GTEST_SKIP() << "built without OpenMP: assembly is serial";
+#endif
+    EXPECT_EQ(a.threads_used, 1);
     ASSERT_EQ(a.stiffness.nonZeros(), b.stiffness.nonZeros());
     EXPECT_EQ(0, std::memcmp(a.stiffness.valuePtr(), b.stiffness.valuePtr(), sizeof(double) * a.stiffness.nonZeros()));
     EXPECT_EQ(0, std::memcmp(a.internal_force.data(), b.internal_force.data(), sizeof(double) * a.internal_force.size()));

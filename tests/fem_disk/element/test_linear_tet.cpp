@@ -1,5 +1,5 @@
-// The linear tetrahedron: shape gradients, force = −∂(V W)/∂x, stiffness = ∂²(V W)/∂x², and the
-// volume gradient and Hessian used by the nodal-pressure formulation, all by finite differences.
+// The linear tetrahedron: shape gradients, force = −∂(V W)/∂x and stiffness = ∂²(V W)/∂x², by
+// finite differences.
 #include "jawsim/fem_disk/element/linear_tet.h"
 
 #include <random>
@@ -80,21 +80,6 @@ TEST(LinearTet, ForceIsNegativeEnergyGradientAndStiffnessIsForceJacobian) {
     }
   }
   EXPECT_EQ(test::derivativeChecksRun() - checks_before, 2 * 2 * 5);
-}
-
-TEST(LinearTet, VolumeGradientAndHessianMatchFiniteDifferences) {
-  const int checks_before = test::derivativeChecksRun();
-  for (unsigned seed = 1; seed <= 5; ++seed) {
-    const Matrix34d x = deformed(restTet(), seed, 0.3);
-    const auto volume = [](const Eigen::VectorXd& q) {
-      const Matrix34d y = unflat(q);
-      return (y.col(1) - y.col(0)).dot((y.col(2) - y.col(0)).cross(y.col(3) - y.col(0))) / 6;
-    };
-    const auto gradient = [](const Eigen::VectorXd& q) -> Eigen::VectorXd { return calcTetVolumeGradient(unflat(q)); };
-    EXPECT_LT(test::relativeError(calcTetVolumeGradient(x), test::calcNumericalGradient(volume, flat(x), 1e-9)), 1e-7);
-    EXPECT_LT(test::relativeError(calcTetVolumeHessian(x), test::calcNumericalJacobian(gradient, flat(x), 1e-9)), 1e-7);
-  }
-  EXPECT_EQ(test::derivativeChecksRun() - checks_before, 10);
 }
 
 }  // namespace

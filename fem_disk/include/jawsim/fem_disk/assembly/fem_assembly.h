@@ -24,6 +24,7 @@ struct FemData {
   /// The first element with J ≤ 0 (or a non-finite stress), −1 if none: results are then
   /// not usable and the caller must cut its step or report the element.
   int first_invalid_element = -1;
+  int threads_used = 1;              ///< threads that ran the element stage of the last call
 
   // Scratch of the nodal formulation, kept between calls to avoid allocation.
   std::vector<double> volume_gradients;  ///< [12·E] ∂v_e/∂x of each element [m²]
@@ -38,8 +39,9 @@ enum class AssemblyOutput { kEnergy, kForce, kForceAndStiffness };
 void calcFemState(const FemModel& model, const Eigen::VectorXd& x, AssemblyOutput what,
                   FemData* data);
 
-/// Cauchy stress per element at positions x, for post-processing [Pa]. For kNodal the
-/// volumetric part uses the element's averaged nodal pressure.
+/// Cauchy stress σ = P Fᵀ / J per element at positions x, for post-processing [Pa]. For kNodal
+/// the volumetric part is the element's averaged nodal pressure. An inverted element (J ≤ 0)
+/// gives NaN: call it on states that `calcFemState` reported valid.
 std::vector<Eigen::Matrix3d> calcElementCauchyStress(const FemModel& model,
                                                      const Eigen::VectorXd& x);
 

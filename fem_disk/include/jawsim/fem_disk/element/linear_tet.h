@@ -38,9 +38,5 @@ Matrix12d calcTetStiffness(const Matrix9d& A, const Matrix43d& grad_N, double V)
 /// unspecified. The assembly's hot path: K is symmetric, and this skips 6 of the 16 blocks.
 void calcTetStiffnessUpper(const Matrix9d& A, const Matrix43d& grad_N, double V, Matrix12d* K);
 
-/// ∂v/∂x_a of the current volume v = J·V: the element vector J V F⁻ᵀ ∇N_a [m²], and the
-/// constant-coefficient Hessian ∂²v/∂x² [m] (used by the nodal-pressure formulation).
-Vector12d calcTetVolumeGradient(const Eigen::Matrix<double, 3, 4>& x);
-Matrix12d calcTetVolumeHessian(const Eigen::Matrix<double, 3, 4>& x);
 
 }  // namespace jawsim::fem

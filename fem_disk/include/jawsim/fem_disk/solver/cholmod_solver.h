@@ -25,13 +25,17 @@ class CholmodSolver {
   /// Numeric factorisation A = L Lᵀ with the analysed pattern. Returns false if A is not
   /// positive definite (then `getFailedColumn()` names the column where it broke down).
   bool factorize(const SparseMatrix& upper);
-  /// x = A⁻¹ b with the last successful factorisation.
+  /// x = A⁻¹ b with the last successful factorisation (a precondition, checked).
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd* x);
 
+  /// Whether `analyzePattern` has run.
   bool isAnalyzed() const;
+  /// The 0-based column at which the last `factorize` found A not positive definite; −1 after
+  /// a successful factorisation.
   int getFailedColumn() const;
-  /// Non-zeros of L (fill-in indicator) and whether CHOLMOD chose the supernodal method.
+  /// Non-zeros of L (the fill-in: memory and solve cost grow with it).
   long getFactorNonZeros() const;
+  /// Whether CHOLMOD chose its supernodal method (BLAS-3 dense blocks; GPL module).
   bool isSupernodal() const;
 
  private:

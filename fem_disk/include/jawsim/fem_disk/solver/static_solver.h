@@ -23,8 +23,9 @@ struct StaticLoad {
 
 /// Which test ends the Newton iterations.
 enum class ConvergenceTest {
-  /// jawsim's own: converged when EITHER ‖r_free‖ ≤ force_tolerance·(force scale) OR
-  /// ‖Δx‖ ≤ displacement_tolerance·(model size); see NewtonOptions.
+  /// jawsim's own: converged when EITHER ‖r_free‖ ≤ force_tolerance·(force scale) OR the
+  /// last full (uncut) Newton step had ‖Δx‖ ≤ displacement_tolerance·(model size); see
+  /// NewtonOptions.
   kJawsim,
   /// FEBio's (FESolidSolver2 / FENewtonSolver), checked after every iteration k ≥ 1 with the
   /// line-search factor s, the free-DOF residual R, the Newton step u and the total free
@@ -46,8 +47,10 @@ struct FebioTolerances {
 
 struct NewtonOptions {
   int max_iterations = 30;
-  /// kJawsim: converged when ‖r_free‖ ≤ force_tolerance·max(‖f_ext‖, ‖f_int(x₀ restricted)‖,
-  /// 1e-12·scale) or ‖Δx‖ ≤ displacement_tolerance·(model size), both relative.
+  /// kJawsim: converged when ‖r_free‖ ≤ force_tolerance·(force scale), the scale being the
+  /// largest of ‖f_ext‖, the first iteration's ‖r_free‖ and the reaction ‖f_int‖ on the fixed
+  /// DOFs seen so far; or when a full Newton step has ‖Δx‖ ≤ displacement_tolerance·(the
+  /// mesh's bounding-box diagonal). Both relative.
   double force_tolerance = 1e-8;
   double displacement_tolerance = 1e-10;
   bool line_search = true;
@@ -66,8 +69,10 @@ struct NewtonReport {
   std::string failure;           ///< why it did not converge (empty when converged)
 };
 
-/// Newton solve from the initial guess in `x` (3N, m); prescribed DOFs are first set to their
-/// targets. `x` holds the result. Never throws for non-convergence: see the report.
+/// Newton solve from the initial guess in `x` (3N, m). A prescribed motion of the fixed DOFs
+/// is applied through the tangent predictor first (the free DOFs follow by one linear solve
+/// from the current state), falling back to moving the fixed DOFs alone if that would invert
+/// an element. `x` holds the result. Never throws for non-convergence: see the report.
 NewtonReport solveStaticEquilibrium(const FemModel& model, const StaticLoad& load,
                                     const NewtonOptions& options, Eigen::VectorXd* x);
 

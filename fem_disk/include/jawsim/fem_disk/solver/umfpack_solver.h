@@ -18,9 +18,13 @@ class UmfpackSolver {
   UmfpackSolver(const UmfpackSolver&) = delete;
   UmfpackSolver& operator=(const UmfpackSolver&) = delete;
 
+  /// Symbolic analysis (column ordering) of a square, compressed matrix with sorted row
+  /// indices. Throws std::runtime_error if UMFPACK rejects it.
   void analyzePattern(const GeneralSparseMatrix& A);
-  /// Returns false if A is numerically singular.
+  /// Numeric LU of A on the analysed pattern. Returns false if A is numerically singular.
+  /// A must stay alive and unchanged until the last `solve`.
   bool factorize(const GeneralSparseMatrix& A);
+  /// x = A⁻¹ b with the last successful factorisation. Throws std::runtime_error on failure.
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd* x) const;
 
  private:
