@@ -439,7 +439,16 @@ TetMesh readVtu(const std::string& path, VtuFields* fields) {
                             std::to_string(num_cells) + " cells",
                         "re-export the file");
     for (long long e = 0; e < num_cells; ++e) {
-      const int cell_type = static_cast<int>(types[static_cast<std::size_t>(e)]);
+      const double type_value = types[static_cast<std::size_t>(e)];
+      // VTK cell types are small non-negative integers (UInt8); anything else is not a type,
+      // and converting it to int would be undefined behaviour (NaN, inf, 1e30).
+      if (!(type_value >= 0 && type_value <= 255) || type_value != std::floor(type_value)) {
+        throw InputError(arrayLabel(path, types_array) + ": cell " + std::to_string(e),
+                         "cell type " + formatNumber(type_value) +
+                             " is not a VTK cell type (an integer in [0, 255])",
+                         "re-export the file");
+      }
+      const int cell_type = static_cast<int>(type_value);
       if (cell_type != kVtkTetra) {
         throw InputError(arrayLabel(path, types_array) + ": cell " + std::to_string(e),
                          "cell type " + std::to_string(cell_type) + " (" +

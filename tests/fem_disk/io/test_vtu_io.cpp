@@ -205,6 +205,18 @@ TEST(VtuIo, UnsupportedCellTypeIsNamedWithTheCell) {
                    {dir.file("q.vtu") + ":13", "cell 1", "cell type 24 (quadratic tetra)"});
 }
 
+TEST(VtuIo, NonIntegralOrHugeCellTypesAreRefusedNotCast) {
+  ScratchDirectory dir;
+  for (const std::string bad : {"nan", "inf", "-inf", "1e30", "-1", "10.5", "256"}) {
+    writeFile(dir.file("t.vtu"),
+              twoTetFile("", kAsciiPoints, kAsciiConnectivity, kAsciiOffsets,
+                         "<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">10 " + bad +
+                             "</DataArray>\n"));
+    expectInputError([&] { readVtu(dir.file("t.vtu")); },
+                     {dir.file("t.vtu") + ":13", "cell 1", "is not a VTK cell type"});
+  }
+}
+
 TEST(VtuIo, InconsistentArraysAreNamed) {
   ScratchDirectory dir;
   const std::string path = dir.file("bad.vtu");
