@@ -100,6 +100,47 @@ TEST(AtomicFileWriter, RenameOntoADirectoryFailsCleanly) {
   EXPECT_EQ(dir.listing(), std::vector<std::string>{"a-directory"});
 }
 
+TEST(AtomicFileWriter, TwoWritersOfOnePathInOneProcessDoNotCollide) {
+  ScratchDirectory dir;
+  const std::string target = dir.file("result.txt");
+  AtomicFileWriter first(target);
+  AtomicFileWriter second(target);
+  EXPECT_NE(first.temporaryPath(), second.temporaryPath());
+  first.stream() << "first";
+  second.stream() << "second";
+  first.commit();
+  EXPECT_EQ(test::readFile(target), "first");
+  second.commit();  // its temporary was neither truncated nor renamed away by the first
+  EXPECT_EQ(test::readFile(target), "second");
+  EXPECT_EQ(dir.listing(), std::vector<std::string>{"result.txt"});
+}
+
+TEST(AtomicFileWriter, FinishChecksWithoutRenamingAndCommitThenRenames) {
+  ScratchDirectory dir;
+  const std::string target = dir.file("result.txt");
+  AtomicFileWriter writer(target);
+  writer.stream() << "data";
+  writer.finish();
+  writer.finish();  // a second call does nothing
+  EXPECT_FALSE(fs::exists(target));
+  EXPECT_EQ(test::readFile(writer.temporaryPath()), "data");
+  writer.commit();
+  EXPECT_EQ(test::readFile(target), "data");
+  EXPECT_THROW(writer.finish(), std::logic_error);
+}
+
+TEST(AtomicFileWriter, FinishReportsAFailedWrite) {
+  ScratchDirectory dir;
+  const std::string target = dir.file("result.txt");
+  {
+    AtomicFileWriter writer(target);
+    writer.stream() << "data";
+    writer.stream().setstate(std::ios::badbit);
+    expectInputError([&] { writer.finish(); }, {target, "writing the file failed"});
+  }
+  EXPECT_TRUE(dir.listing().empty());
+}
+
 TEST(AtomicFileWriter, CommittingTwiceIsABug) {
   ScratchDirectory dir;
   AtomicFileWriter writer(dir.file("x"));

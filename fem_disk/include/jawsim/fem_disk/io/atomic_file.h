@@ -9,8 +9,10 @@
 
 namespace jawsim::fem {
 
-/// Writes one file atomically. The data go to `path + ".tmp-<pid>"` (same directory, hence the
-/// same file system, so the final rename is atomic); `commit()` renames it to `path`.
+/// Writes one file atomically. The data go to `path + ".tmp-<pid>-<n>"` (same directory, hence
+/// the same file system, so the final rename is atomic; `<n>` is a process-wide sequence number,
+/// so two writers of one path never share a temporary); `commit()` syncs it to disk and renames
+/// it to `path`, then syncs the directory (best effort).
 /// Without a successful `commit()` the destructor removes the temporary file and `path` is left
 /// as it was (absent, or its previous content).
 ///
@@ -24,7 +26,7 @@ namespace jawsim::fem {
 ///   out.commit();  // throws InputError naming `path` if anything failed
 class AtomicFileWriter {
  public:
-  /// Opens `path + ".tmp-<pid>"` for binary writing (bytes are written as given, no newline
+  /// Opens `path + ".tmp-<pid>-<n>"` for binary writing (bytes are written as given, no newline
   /// translation).
   explicit AtomicFileWriter(const std::string& path);
   AtomicFileWriter(const AtomicFileWriter&) = delete;
@@ -33,9 +35,16 @@ class AtomicFileWriter {
   /// The stream to write to. Valid until `commit()`.
   std::ostream& stream();
 
-  /// Flushes and closes the temporary file, checks that every write succeeded, and renames it to
-  /// the target path (replacing an existing file). Throws InputError naming the target path (and
-  /// removes the temporary file) if the file could not be opened, written or renamed.
+  /// Flushes, closes and fsyncs the temporary file and checks that every write succeeded,
+  /// without renaming it: after it only the rename is left, so several files can be made ready
+  /// before any of them replaces its target. Throws InputError naming the target path (and
+  /// removes the temporary file) if the file could not be opened, written or synced. A second
+  /// call does nothing; calling it after commit() is a bug (std::logic_error).
+  void finish();
+
+  /// finish() (unless done), then renames the temporary file to the target path (replacing an
+  /// existing file) and syncs the directory. Throws InputError naming the target path (and
+  /// removes the temporary file) if the file could not be opened, written, synced or renamed.
   /// Calling it twice is a bug (std::logic_error).
   void commit();
 
@@ -52,6 +61,7 @@ class AtomicFileWriter {
   std::string temp_path_;
   std::ofstream out_;
   int open_errno_ = 0;  ///< errno from opening the temporary file; 0 when it opened.
+  bool finished_ = false;   ///< finish() succeeded: the temporary file is closed and synced.
   bool committed_ = false;
 };
 
