@@ -1,5 +1,8 @@
 #include "jawsim/fem_disk/io/tetgen_io.h"
 
+#include <algorithm>
+#include <climits>
+#include <cstdio>
 #include <iomanip>
 #include <string_view>
 #include <vector>
@@ -62,6 +65,29 @@ void requireIndex(long long index, long long k, long long& first_index, const Li
   }
 }
 
+// The number of lines of `text` (a last line without '\n' counts).
+long long countLines(const std::string& text) {
+  long long lines = static_cast<long long>(std::count(text.begin(), text.end(), '\n'));
+  if (!text.empty() && text.back() != '\n') ++lines;
+  return lines;
+}
+
+// Checks a header count before anything is allocated for it and returns how many entries to
+// allocate. The count must fit an int (the mesh's index type), else InputError naming the header
+// line. Each entry takes a line, so a count larger than the lines left in the file (a corrupt
+// count, a truncated file) cannot be satisfied: only that many entries are allocated, and the
+// reading loop reports the truncation at the end of the file (throwTruncated), instead of a
+// std::bad_alloc for the whole declared count.
+long long allocatableCount(long long count, long long total_lines, const LineCursor& cursor,
+                           const std::string& what) {
+  JAWSIM_THROW_UNLESS(count <= INT_MAX, cursor.where(),
+                      "the header declares " + std::to_string(count) + " " + what +
+                          ", more than the " + std::to_string(INT_MAX) + " supported",
+                      "correct the count in the first line (is the file corrupt?)");
+  const long long remaining = std::max(0LL, total_lines - cursor.lineNumber());
+  return std::min(count, remaining);
+}
+
 void requireNoMoreData(LineCursor& cursor, const std::string& what, long long declared) {
   std::vector<std::string_view> tokens;
   if (nextDataLine(cursor, tokens)) {
@@ -101,7 +127,7 @@ TetMesh readTetgen(const std::string& base_path) {
                         "use a 3-D .node file");
     JAWSIM_THROW_UNLESS(attributes >= 0, cursor.where(), "negative attribute count",
                         "correct the header");
-    mesh.nodes.resize(3, count);
+    mesh.nodes.resize(3, allocatableCount(count, countLines(text), cursor, "points"));
     for (long long k = 0; k < count; ++k) {
       if (!nextDataLine(cursor, tokens)) throwTruncated(cursor, "points", count, k);
       requireTokens(tokens, 4, cursor, "'<index> x y z'");
@@ -131,7 +157,7 @@ TetMesh readTetgen(const std::string& base_path) {
                             " nodes per tet; only linear 4-node tets "
                             "are supported",
                         "mesh without TetGen's -o2 switch");
-    mesh.tets.resize(4, count);
+    mesh.tets.resize(4, allocatableCount(count, countLines(text), cursor, "tets"));
     const long long num_nodes = mesh.numNodes();
     long long first_tet_index = 0;
     for (long long e = 0; e < count; ++e) {
@@ -157,10 +183,14 @@ TetMesh readTetgen(const std::string& base_path) {
   return mesh;
 }
 
-TriMesh readTetgenFace(const std::string& face_path, int first_index) {
+TriMesh readTetgenFace(const std::string& face_path, int first_index, long long num_nodes) {
   JAWSIM_THROW_UNLESS(first_index == 0 || first_index == 1, face_path,
                       "first index " + std::to_string(first_index) + ", expected 0 or 1",
                       "pass the first point index of the matching .node file");
+  JAWSIM_THROW_UNLESS(num_nodes == kUnknownNodeCount || (num_nodes >= 0 && num_nodes <= INT_MAX),
+                      face_path, "node count " + std::to_string(num_nodes),
+                      "pass the number of points of the matching .node file, or "
+                      "kUnknownNodeCount");
   const std::string text = io_detail::readWholeFile(face_path);
   LineCursor cursor(face_path, text);
   std::vector<std::string_view> tokens;
@@ -170,7 +200,7 @@ TriMesh readTetgenFace(const std::string& face_path, int first_index) {
   const long long count = parseInteger(tokens[0], cursor.where(), "face count");
   JAWSIM_THROW_UNLESS(count >= 0, cursor.where(), "negative face count", "correct the header");
   TriMesh faces;
-  faces.triangles.resize(3, count);
+  faces.triangles.resize(3, allocatableCount(count, countLines(text), cursor, "faces"));
   long long first_face_index = 0;
   for (long long f = 0; f < count; ++f) {
     if (!nextDataLine(cursor, tokens)) throwTruncated(cursor, "faces", count, f);
@@ -183,6 +213,18 @@ TriMesh readTetgenFace(const std::string& face_path, int first_index) {
                           "node index " + std::to_string(node) + " is below the first index " +
                               std::to_string(first_index),
                           "pass the first point index of the matching .node file");
+      if (num_nodes != kUnknownNodeCount && node >= first_index + num_nodes) {
+        throw InputError(cursor.where(),
+                         "face " + std::to_string(f) + " refers to node " + std::to_string(node) +
+                             ", outside the " + std::to_string(num_nodes) +
+                             " nodes of the mesh (numbered from " + std::to_string(first_index) +
+                             ")",
+                         "use the .face file of the same mesh as the .node file");
+      }
+      // Without a node count, an index must still fit the int the triangles hold.
+      JAWSIM_THROW_UNLESS(node - first_index <= INT_MAX, cursor.where(),
+                          "node index " + std::to_string(node) + " is too large",
+                          "use the .face file of the same mesh as the .node file");
       faces.triangles(corner, f) = static_cast<int>(node - first_index);
     }
   }
@@ -191,27 +233,41 @@ TriMesh readTetgenFace(const std::string& face_path, int first_index) {
 }
 
 void writeTetgen(const TetMesh& mesh, const std::string& base_path) {
+  // Both files are written and checked as temporaries before either is renamed, so that a
+  // failed write of one never leaves a new .node beside a stale .ele (or the reverse).
+  AtomicFileWriter node_writer(base_path + ".node");
   {
-    AtomicFileWriter writer(base_path + ".node");
-    std::ostream& out = writer.stream();
+    std::ostream& out = node_writer.stream();
     out << mesh.numNodes() << " 3 0 0\n" << std::setprecision(17);
     for (int k = 0; k < mesh.numNodes(); ++k) {
       out << k << ' ' << mesh.nodes(0, k) << ' ' << mesh.nodes(1, k) << ' ' << mesh.nodes(2, k)
           << '\n';
     }
     out << "# written by jawsim\n";
-    writer.commit();
   }
+  AtomicFileWriter ele_writer(base_path + ".ele");
   {
-    AtomicFileWriter writer(base_path + ".ele");
-    std::ostream& out = writer.stream();
+    std::ostream& out = ele_writer.stream();
     out << mesh.numTets() << " 4 0\n";
     for (int e = 0; e < mesh.numTets(); ++e) {
       out << e << ' ' << mesh.tets(0, e) << ' ' << mesh.tets(1, e) << ' ' << mesh.tets(2, e) << ' '
           << mesh.tets(3, e) << '\n';
     }
     out << "# written by jawsim\n";
-    writer.commit();
+  }
+  node_writer.finish();
+  ele_writer.finish();
+  // Only the renames are left, and they can still fail (the .ele target is a directory): then
+  // the new .node is removed again, so that no .node is left without its .ele.
+  node_writer.commit();
+  try {
+    ele_writer.commit();
+  } catch (const InputError& error) {
+    std::remove(node_writer.targetPath().c_str());
+    throw InputError(error.where(),
+                     error.problem() + " (" + node_writer.targetPath() +
+                         " was removed again, so that it is not left without its .ele)",
+                     error.fix());
   }
 }
 

@@ -40,7 +40,7 @@ TEST(TetgenIo, ReadsOneBasedFilesWithAttributesMarkersAndComments) {
   EXPECT_EQ(mesh.tets.col(0), Eigen::Vector4i(0, 1, 2, 3));
   EXPECT_EQ(mesh.tets.col(1), Eigen::Vector4i(1, 4, 2, 3));
   EXPECT_EQ(mesh.nodes.col(4), Eigen::Vector3d(1, 1, 1));
-  const TriMesh faces = readTetgenFace(dir.file("m.face"), 1);
+  const TriMesh faces = readTetgenFace(dir.file("m.face"), 1, mesh.numNodes());
   EXPECT_EQ(faces.numVertices(), 0);
   ASSERT_EQ(faces.numTriangles(), 2);
   EXPECT_EQ(faces.triangles.col(1), Eigen::Vector3i(1, 2, 4));
@@ -98,11 +98,69 @@ TEST(TetgenIo, OutOfRangeNodeAndQuadraticTetsAreRefused) {
 TEST(TetgenIo, FaceFileErrorsAreNamed) {
   ScratchDirectory dir;
   writeFile(dir.file("f.face"), "2 0\n0 0 1 2\n");
-  expectInputError([&] { readTetgenFace(dir.file("f.face"), 0); },
+  expectInputError([&] { readTetgenFace(dir.file("f.face"), 0, 3); },
                    {dir.file("f.face") + ":2", "declares 2 faces"});
   writeFile(dir.file("f.face"), "1 0\n1 0 1 2\n");
-  expectInputError([&] { readTetgenFace(dir.file("f.face"), 1); },
+  expectInputError([&] { readTetgenFace(dir.file("f.face"), 1, 3); },
                    {dir.file("f.face") + ":2", "below the first index"});
+}
+
+TEST(TetgenIo, FaceNodeIndicesAboveTheNodeCountAreRefused) {
+  ScratchDirectory dir;
+  writeFile(dir.file("f.face"), "1 0\n0 0 1 4\n");
+  expectInputError([&] { readTetgenFace(dir.file("f.face"), 0, 4); },
+                   {dir.file("f.face") + ":2", "face 0", "node 4", "4 nodes"});
+  EXPECT_EQ(readTetgenFace(dir.file("f.face"), 0, 5).triangles.col(0), Eigen::Vector3i(0, 1, 4));
+  writeFile(dir.file("f.face"), "1 0\n1 1 2 5\n");  // 1-based: 5 is the last of 5 nodes
+  EXPECT_EQ(readTetgenFace(dir.file("f.face"), 1, 5).triangles.col(0), Eigen::Vector3i(0, 1, 4));
+  expectInputError([&] { readTetgenFace(dir.file("f.face"), 1, 4); },
+                   {dir.file("f.face") + ":2", "node 5", "numbered from 1"});
+  // Without a node count only the int range is checked.
+  writeFile(dir.file("f.face"), "1 0\n0 0 1 99999999999\n");
+  expectInputError([&] { readTetgenFace(dir.file("f.face"), 0); },
+                   {dir.file("f.face") + ":2", "99999999999", "too large"});
+}
+
+TEST(TetgenIo, CorruptHeaderCountsAreRefusedBeforeAllocating) {
+  ScratchDirectory dir;
+  const std::string ele = "1 4 0\n0 0 1 2 3\n";
+  const std::string node_lines = "0 0 0 0\n1 1 0 0\n2 0 1 0\n3 0 0 1\n";
+  // Above INT_MAX: refused on the header line.
+  writeFile(dir.file("t.ele"), ele);
+  writeFile(dir.file("t.node"), "1000000000000 3 0 0\n" + node_lines);
+  expectInputError([&] { readTetgen(dir.file("t")); },
+                   {dir.file("t.node") + ":1", "1000000000000 points", "2147483647"});
+  writeFile(dir.file("t.node"), "4 3 0 0\n" + node_lines);
+  writeFile(dir.file("t.ele"), "3000000000 4 0\n0 0 1 2 3\n");
+  expectInputError([&] { readTetgen(dir.file("t")); },
+                   {dir.file("t.ele") + ":1", "3000000000 tets", "2147483647"});
+  writeFile(dir.file("f.face"), "1000000000000 0\n0 0 1 2\n");
+  expectInputError([&] { readTetgenFace(dir.file("f.face"), 0, 4); },
+                   {dir.file("f.face") + ":1", "1000000000000 faces"});
+  // Below INT_MAX but far more than the file holds: a truncation error, not std::bad_alloc
+  // (2e9 points would be 48 GB).
+  writeFile(dir.file("t.node"), "2000000000 3 0 0\n" + node_lines);
+  writeFile(dir.file("t.ele"), ele);
+  expectInputError([&] { readTetgen(dir.file("t")); },
+                   {dir.file("t.node") + ":5", "declares 2000000000 points", "after 4"});
+  writeFile(dir.file("t.node"), "4 3 0 0\n" + node_lines);
+  writeFile(dir.file("t.ele"), "2000000000 4 0\n0 0 1 2 3\n");
+  expectInputError([&] { readTetgen(dir.file("t")); },
+                   {dir.file("t.ele") + ":2", "declares 2000000000 tets", "after 1"});
+  writeFile(dir.file("f.face"), "2000000000 0\n0 0 1 2\n");
+  expectInputError([&] { readTetgenFace(dir.file("f.face"), 0, 4); },
+                   {dir.file("f.face") + ":2", "declares 2000000000 faces", "after 1"});
+}
+
+TEST(TetgenIo, FailedEleWriteLeavesNoNewNodeFile) {
+  ScratchDirectory dir;
+  // A directory where the .ele file should go: its rename fails after the .node is ready.
+  std::filesystem::create_directory(dir.file("box.ele"));
+  expectInputError(
+      [&] { writeTetgen(makeBoxTetMesh({0, 0, 0}, {1, 1, 1}, {1, 1, 1}), dir.file("box")); },
+      {dir.file("box.ele"), "cannot rename", "box.node was removed"});
+  EXPECT_EQ(dir.listing(), std::vector<std::string>{"box.ele"})
+      << "a .node (or a temporary) was left without its .ele";
 }
 
 }  // namespace
