@@ -18,11 +18,27 @@ TetMesh makeBoxTetMesh(const Eigen::Vector3d& lower, const Eigen::Vector3d& uppe
   JAWSIM_THROW_UNLESS((divisions.array() >= 1).all(), "makeBoxTetMesh",
                       "every division must be at least 1: " + box.str(),
                       "give 1 or more hexahedra along each axis");
+  // 6·nx·ny·nz overflows int long before the divisions look unreasonable (and even int64 for
+  // divisions near INT_MAX): compare in double, which is exact far beyond the cap.
+  const double tets_wanted = 6.0 * divisions.x() * divisions.y() * divisions.z();
+  if (tets_wanted > static_cast<double>(kMaxBoxTets)) {
+    std::ostringstream count;
+    if (tets_wanted < 9e18) {
+      count << static_cast<long long>(tets_wanted);
+    } else {
+      count << tets_wanted;
+    }
+    throw InputError("makeBoxTetMesh",
+                     "the box would have 6·nx·ny·nz = " + count.str() + " tets, more than the " +
+                         std::to_string(kMaxBoxTets) + " supported: " + box.str(),
+                     "use fewer divisions");
+  }
+  const long long num_tets = 6LL * divisions.x() * divisions.y() * divisions.z();
   const int nx = divisions.x(), ny = divisions.y(), nz = divisions.z();
   auto nodeIndex = [nx, ny](int i, int j, int k) { return i + (nx + 1) * (j + (ny + 1) * k); };
 
   TetMesh mesh;
-  mesh.nodes.resize(3, (nx + 1) * (ny + 1) * (nz + 1));
+  mesh.nodes.resize(3, (nx + 1LL) * (ny + 1LL) * (nz + 1LL));
   const Eigen::Vector3d size = upper - lower;
   for (int k = 0; k <= nz; ++k) {
     for (int j = 0; j <= ny; ++j) {
@@ -40,7 +56,7 @@ TetMesh makeBoxTetMesh(const Eigen::Vector3d& lower, const Eigen::Vector3d& uppe
   // swapped to keep the volume positive.
   static constexpr int kAxisOrders[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1},
                                             {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
-  mesh.tets.resize(4, 6 * nx * ny * nz);
+  mesh.tets.resize(4, num_tets);
   int tet = 0;
   for (int k = 0; k < nz; ++k) {
     for (int j = 0; j < ny; ++j) {

@@ -33,6 +33,16 @@ TEST(BoxMesh, HexesAreSplitConformingly) {
   EXPECT_TRUE(checkSurface(extracted.surface).isClosedManifold());
 }
 
+TEST(BoxMesh, TooManyTetsAreRefusedWithoutOverflow) {
+  // 6·1000³ = 6e9 overflows int; 6·2000·2000·2000 wraps to a small positive number in 32 bits.
+  for (const Eigen::Vector3i& divisions :
+       {Eigen::Vector3i(1000, 1000, 1000), Eigen::Vector3i(2000, 2000, 2000),
+        Eigen::Vector3i(1000, 1000, 4), Eigen::Vector3i(2147483647, 2147483647, 2147483647)}) {
+    test::expectInputError([&] { makeBoxTetMesh({0, 0, 0}, {1, 1, 1}, divisions); },
+                           {"makeBoxTetMesh", "tets, more than the 20000000", "fewer divisions"});
+  }
+}
+
 TEST(BoxMesh, BadArgumentsAreRefused) {
   test::expectInputError(
       [] {
