@@ -273,6 +273,12 @@ void validateFemProblem(const FemProblem& problem) {
     requirePositive(dynamics.duration_s, where, "duration", "give the duration > 0 in s");
     JAWSIM_THROW_UNLESS(dynamics.time_step_s <= dynamics.duration_s, where,
                         "the time step is longer than the duration", "give time_step ≤ duration");
+    // The runner converts ceil(duration / time_step) to int: bound it first.
+    const double num_steps = std::ceil(dynamics.duration_s / dynamics.time_step_s - 1e-9);
+    JAWSIM_THROW_UNLESS(num_steps <= kMaxDynamicSteps, where,
+                        "duration / time_step is " + format(num_steps) + " steps, more than the " +
+                            format(kMaxDynamicSteps) + " supported",
+                        "give a larger time_step or a shorter duration");
     JAWSIM_THROW_UNLESS(dynamics.integrator.max_newton_iterations >= 1, where,
                         "max_iterations is below 1", "give max_iterations ≥ 1");
     requirePositive(dynamics.integrator.velocity_tolerance, where, "velocity_tolerance",
@@ -289,9 +295,17 @@ void validateFemProblem(const FemProblem& problem) {
                           "the data log mixes node and element quantities",
                           "use node_data for ux..Rz and element_data for sx..s3, J");
     }
-    JAWSIM_THROW_UNLESS(!log.file.empty() && log.file.is_relative(), log.where,
+    JAWSIM_THROW_UNLESS(!log.file.empty() && log.file.is_relative() && !log.file.has_root_path(),
+                        log.where,
                         "the log file name '" + log.file.string() + "' is empty or absolute",
                         "give a file name relative to the output folder");
+    for (const std::filesystem::path& component : log.file) {
+      JAWSIM_THROW_UNLESS(component != "..", log.where,
+                          "the log file name '" + log.file.string() +
+                              "' has a '..' component, which could leave the output folder",
+                          "give a file name inside the output folder, such as disp.txt or "
+                          "logs/disp.txt");
+    }
     JAWSIM_THROW_UNLESS(names.insert(log.file.lexically_normal().string()).second, log.where,
                         "the log file '" + log.file.string() + "' is written by two data logs",
                         "give each node_data / element_data its own file");

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "jawsim/fem_disk/core/error.h"
+#include "jawsim/fem_disk/mesh/box_mesh.h"
 #include "jawsim/plugin/xml/strict_xml.h"
 
 namespace jawsim::plugin::fem_problem {
@@ -60,6 +61,13 @@ MeshSpec readMesh(const StrictElement& mesh, Context* context) {
                              "write e.g. divisions=\"10 10 2\"");
       }
       box.divisions[i] = static_cast<int>(divisions[i]);
+    }
+    const long long num_tets = 6LL * box.divisions.x() * box.divisions.y() * box.divisions.z();
+    if (num_tets > fem::kMaxBoxTets) {
+      source.failAttribute("divisions",
+                           "give 6·nx·ny·nz = " + std::to_string(num_tets) + " tets, more than the " +
+                               std::to_string(fem::kMaxBoxTets) + " supported",
+                           "use fewer divisions (e.g. 100 100 100 is 6 million tets)");
     }
     spec.source = box;
   } else if (source.name() == "file") {

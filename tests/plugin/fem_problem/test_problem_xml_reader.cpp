@@ -322,6 +322,61 @@ TEST(ProblemXmlReader, RejectsBadParameters) {
   expectInputError(bad_divisions, 4, "divisions");
 }
 
+TEST(ProblemXmlReader, RejectsBoxesWithTooManyTets) {
+  // 6·1000³ = 6e9 tets would overflow int in makeBoxTetMesh; refused on the <box> line.
+  std::string huge = makeProblem();
+  huge.replace(huge.find("divisions=\"2 2 2\""), 17, "divisions=\"1000 1000 1000\"");
+  expectInputError(huge, 4, "6000000000 tets, more than the 20000000");
+  std::string large = makeProblem();
+  large.replace(large.find("divisions=\"2 2 2\""), 17, "divisions=\"1000 1000 4\"");
+  expectInputError(large, 4, "24000000 tets");
+}
+
+TEST(ProblemXmlReader, RejectsTooManyDynamicSteps) {
+  const std::string material = R"(<material type="linear" E="1e6" nu="0.3"/>)";
+  expectInputError(makeProblem(material, "", R"(<dynamic time_step="1e-12" duration="1"/>)"), 15,
+                   "1e+12 steps, more than the 10000000 supported");
+  expectInputError(makeProblem(material, "", R"(<dynamic time_step="1e-300" duration="1e10"/>)"),
+                   15, "steps");
+  // 1e7 steps exactly is allowed.
+  const fp::FemProblem ok =
+      parse(makeProblem(material, "", R"(<dynamic time_step="1e-7" duration="1"/>)"));
+  EXPECT_DOUBLE_EQ(std::get<fp::DynamicAnalysis>(ok.analysis).time_step_s, 1e-7);
+}
+
+TEST(ProblemXmlReader, ValidationRejectsLogFilesOutsideTheOutputFolder) {
+  const fp::FemProblem base = parse(makeProblem());
+  for (const std::string bad : {"../x.txt", "../../x.txt", "logs/../../x.txt", "a/b/../../../x",
+                                "..", "a/../disp.txt", "/tmp/x.txt"}) {
+    SCOPED_TRACE(bad);
+    fp::FemProblem problem = base;
+    fp::DataLogRequest log;
+    log.file = bad;
+    log.data_label = "ux";
+    log.quantities = {fp::LogQuantity::kUx};
+    log.where = "log.feb:9";
+    problem.data_logs.push_back(log);
+    try {
+      fp::validateFemProblem(problem);
+      ADD_FAILURE() << "no InputError";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find("log.feb:9"), std::string::npos) << error.what();
+      EXPECT_FALSE(error.fix().empty());
+    }
+  }
+  for (const std::string good : {"disp.txt", "logs/disp.txt", "..disp.txt", "a..b/c.txt"}) {
+    SCOPED_TRACE(good);
+    fp::FemProblem problem = base;
+    fp::DataLogRequest log;
+    log.file = good;
+    log.data_label = "ux";
+    log.quantities = {fp::LogQuantity::kUx};
+    log.where = "log.feb:9";
+    problem.data_logs.push_back(log);
+    EXPECT_NO_THROW(fp::validateFemProblem(problem));
+  }
+}
+
 TEST(ProblemXmlReader, RejectsMissingReferences) {
   std::string missing_set = makeProblem();
   missing_set.replace(missing_set.find("node_set=\"top\""), 14, "node_set=\"lid\"");

@@ -254,4 +254,8 @@ struct FemProblem {
 /// Throws InputError naming the item's `where`, what is wrong and the fix.
 void validateFemProblem(const FemProblem& problem);
 
+/// The most steps a dynamic analysis may take (ceil(duration / time_step)); validateFemProblem
+/// refuses more, so that the step count fits an int and a run cannot silently last for ever.
+inline constexpr double kMaxDynamicSteps = 1e7;
+
 }  // namespace jawsim::plugin::fem_problem
