@@ -72,6 +72,21 @@ double BackwardEulerIntegrator::calcKineticEnergy(const Eigen::VectorXd& v) cons
   return 0.5 * v.dot(impl_->applyMass(v));
 }
 
+Eigen::VectorXd BackwardEulerIntegrator::calcInertiaForce(const Eigen::VectorXd& a) const {
+  return impl_->applyMass(a);
+}
+
+Eigen::VectorXd BackwardEulerIntegrator::calcDampingForce(const Eigen::VectorXd& v) const {
+  const FemModelOptions& options = impl_->model.getOptions();
+  Eigen::VectorXd force = options.rayleigh_mass_per_s * impl_->applyMass(v);
+  if (options.rayleigh_stiffness_s > 0) {
+    JAWSIM_ASSERT(impl_->damping_stiffness.nonZeros() > 0);  // set by the first step
+    const Eigen::VectorXd stiffness_times_v = impl_->damping_stiffness.selfadjointView<Eigen::Upper>() * v;
+    force += options.rayleigh_stiffness_s * stiffness_times_v;
+  }
+  return force;
+}
+
 StepReport BackwardEulerIntegrator::step(double h, const std::vector<int>& fixed_dofs,
                                          const std::vector<double>& fixed_velocities,
                                          const Eigen::VectorXd& external_force, FemBodyState* state) {

@@ -178,18 +178,12 @@ class ProblemRun {
       summary_.completed_steps = step;
       summary_.end_time_s = t_to;
       // The reaction includes inertia and damping: R = M a + D v − f_int − f_ext, where a is
-      // the acceleration of the last (sub)step.
-      const double beta = model_.getOptions().rayleigh_stiffness_s;
-      calcFemState(model_, state.x, beta > 0 ? fem::AssemblyOutput::kForceAndStiffness : fem::AssemblyOutput::kForce,
-                   &data_);
+      // the acceleration of the last (sub)step and D the damping that step used.
+      calcFemState(model_, state.x, fem::AssemblyOutput::kForce, &data_);
       const fem::StaticLoad load = evaluateLoad(problem_, prepared_, t_to);
       const Eigen::VectorXd acceleration = (state.v - last_v_before_substep_) / last_h;
       Eigen::VectorXd residual = data_.internal_force + load.external_force_n -
-                                 applyMass(analysis, acceleration + model_.getOptions().rayleigh_mass_per_s * state.v);
-      if (beta > 0) {
-        const Eigen::VectorXd stiffness_times_v = data_.stiffness.selfadjointView<Eigen::Upper>() * state.v;
-        residual -= beta * stiffness_times_v;
-      }
+                                 integrator.calcInertiaForce(acceleration) - integrator.calcDampingForce(state.v);
       const bool output_now = step % problem_.output.every_n_steps == 0 || step == steps;
       recordStep(step, t_to, load.external_force_n, step == steps, &residual, output_now);
       if (output_now) {
@@ -198,17 +192,6 @@ class ProblemRun {
             formatNumber(last_peak_von_mises_) + " Pa");
       }
     }
-  }
-
-  Eigen::VectorXd applyMass(const DynamicAnalysis& analysis, const Eigen::VectorXd& a) const {
-    if (analysis.integrator.mass == fem::MassMatrixType::kConsistent) {
-      return model_.getConsistentMass().selfadjointView<Eigen::Upper>() * a;
-    }
-    Eigen::VectorXd result(a.size());
-    for (int node = 0; node < model_.numNodes(); ++node) {
-      result.segment<3>(3 * node) = model_.getLumpedMass()[node] * a.segment<3>(3 * node);
-    }
-    return result;
   }
 
   bool stepDynamic(const DynamicAnalysis& analysis, fem::BackwardEulerIntegrator* integrator, double t_from,

@@ -186,6 +186,9 @@ TEST(BackwardEuler, StiffnessProportionalDampingEntersTheImplicitEquation) {
   const Eigen::VectorXd damping = predictor.stiffness.selfadjointView<Eigen::Upper>() * s.v;
   const Eigen::VectorXd rhs = h * (data.internal_force - beta * damping);
   EXPECT_LT((lhs - rhs).norm(), 1e-7 * lhs.norm());
+  // The integrator reports the damping force it used, and M a through its own mass matrix.
+  EXPECT_LT((be.calcDampingForce(s.v) - beta * damping).norm(), 1e-12 * (beta * damping).norm());
+  EXPECT_LT((be.calcInertiaForce(s.v - before.v) - lhs).norm(), 1e-12 * lhs.norm());
   // β damping removes energy from the deformation: compare with the undamped step.
   const FemModel undamped = dampedBlock(0, 0);
   BackwardEulerIntegrator be0(undamped, options);

@@ -56,6 +56,11 @@ class BackwardEulerIntegrator {
 
   /// Kinetic energy ½ vᵀ M v [J] with this integrator's mass matrix.
   double calcKineticEnergy(const Eigen::VectorXd& v) const;
+  /// M a with this integrator's mass matrix [N] for a [3N, m/s²].
+  Eigen::VectorXd calcInertiaForce(const Eigen::VectorXd& a) const;
+  /// The damping force D v = (αM + βK) v [N] of the last step, with the stiffness that step
+  /// held (see the file comment); zero β needs no step.
+  Eigen::VectorXd calcDampingForce(const Eigen::VectorXd& v) const;
 
  private:
   struct Impl;
