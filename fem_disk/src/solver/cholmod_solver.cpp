@@ -8,6 +8,10 @@
 
 #include <cholmod.h>
 
+#ifdef JAWSIM_HAVE_OPENMP
+#include <omp.h>
+#endif
+
 #include "jawsim/fem_disk/core/error.h"
 
 namespace jawsim::fem {
@@ -26,6 +30,22 @@ void useSingleThreadedBlas() {
     if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads"))) set(1);
   });
 }
+
+// Debian's CHOLMOD 3 runs its supernodal loops on a compile-time team of 4 OpenMP threads,
+// whatever OMP_NUM_THREADS says. On 2 cores they spin against each other: a numeric
+// factorisation of the 12k-DOF disk took 117 ms, and 58 ms with OpenMP serialised. While a
+// CHOLMOD call runs, this guard makes every parallel region inactive (max-active-levels 0),
+// then restores the caller's setting.
+class SerialOpenMpScope {
+ public:
+#ifdef JAWSIM_HAVE_OPENMP
+  SerialOpenMpScope() : saved_(omp_get_max_active_levels()) { omp_set_max_active_levels(0); }
+  ~SerialOpenMpScope() { omp_set_max_active_levels(saved_); }
+
+ private:
+  int saved_;
+#endif
+};
 
 }  // namespace
 
@@ -79,6 +99,7 @@ CholmodSolver::~CholmodSolver() = default;
 void CholmodSolver::analyzePattern(const SparseMatrix& upper) {
   cholmod_free_factor(&impl_->factor, &impl_->common);
   cholmod_sparse A = Impl::view(upper);
+  const SerialOpenMpScope serial;
   impl_->factor = cholmod_analyze(&A, &impl_->common);
   if (impl_->factor == nullptr || impl_->common.status < CHOLMOD_OK) {
     throw std::runtime_error("CHOLMOD symbolic analysis failed (status " +
@@ -90,6 +111,7 @@ bool CholmodSolver::factorize(const SparseMatrix& upper) {
   JAWSIM_ASSERT(impl_->factor != nullptr);
   JAWSIM_ASSERT(static_cast<size_t>(upper.rows()) == impl_->factor->n);
   cholmod_sparse A = Impl::view(upper);
+  const SerialOpenMpScope serial;
   cholmod_factorize(&A, impl_->factor, &impl_->common);
   if (impl_->common.status == CHOLMOD_NOT_POSDEF) {
     impl_->failed_column = static_cast<int>(impl_->factor->minor);
@@ -115,6 +137,7 @@ void CholmodSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd* x) {
   B.xtype = CHOLMOD_REAL;
   B.dtype = CHOLMOD_DOUBLE;
   // solve2 reuses the solution and workspace buffers between calls (no allocation per solve).
+  const SerialOpenMpScope serial;
   const int ok = cholmod_solve2(CHOLMOD_A, impl_->factor, &B, nullptr, &impl_->solution, nullptr,
                                 &impl_->workspace_y, &impl_->workspace_e, &impl_->common);
   if (!ok) throw std::runtime_error("CHOLMOD solve failed (status " + std::to_string(impl_->common.status) + ")");
