@@ -55,24 +55,13 @@ double UncoupledMaterial::calcIsochoricEnergyStressAndTangent(const Eigen::Matri
 
 void UncoupledMaterial::calcStressAndTangent(const Eigen::Matrix3d& F, Eigen::Matrix3d* P,
                                              Matrix9d* A) const {
-  const double J = F.determinant();
-  if (!(J > 0)) {
-    P->setConstant(kNotANumber);
-    A->setConstant(kNotANumber);
-    return;
-  }
-  calcIsochoricEnergyStressAndTangent(F, volumetric_.calcPressure(J),
-                                      volumetric_.calcPressureDerivative(J), P, A);
+  calcEnergyStressAndTangent(F, P, A);
 }
 
 double UncoupledMaterial::calcEnergyStressAndTangent(const Eigen::Matrix3d& F, Eigen::Matrix3d* P,
                                                      Matrix9d* A) const {
+  // J ≤ 0: the isochoric call returns NaN and fills P and A with NaN (U and U' are NaN too).
   const double J = F.determinant();
-  if (!(J > 0)) {
-    P->setConstant(kNotANumber);
-    A->setConstant(kNotANumber);
-    return kNotANumber;
-  }
   // The same sum, in the same order, as calcEnergyDensity: equal bitwise.
   return calcIsochoricEnergyStressAndTangent(F, volumetric_.calcPressure(J),
                                              volumetric_.calcPressureDerivative(J), P, A) +

@@ -19,6 +19,14 @@
 
 namespace feb_test {
 
+/// One tet with FEBio node ids 7, 3, 12, 5 (out of order, with gaps) and element id 42.
+inline constexpr const char* kSingleTetMesh =
+    "    <Nodes name=\"tet\">\n"
+    "      <node id=\"7\">0,0,0</node>\n      <node id=\"3\">1,0,0</node>\n"
+    "      <node id=\"12\">0,1,0</node>\n      <node id=\"5\">0,0,1</node>\n"
+    "    </Nodes>\n"
+    "    <Elements type=\"tet4\" name=\"part\">\n      <elem id=\"42\">7,3,12,5</elem>\n    </Elements>\n";
+
 inline std::filesystem::path freshFolder(const std::string& name) {
   const std::filesystem::path folder =
       std::filesystem::temp_directory_path() / ("jawsim_feb_" + name + "_" + std::to_string(::getpid()));

@@ -18,12 +18,7 @@ namespace {
 
 FebSections baseProblem() {
   FebSections s;
-  s.mesh =
-      "    <Nodes name=\"tet\">\n"
-      "      <node id=\"7\">0,0,0</node>\n      <node id=\"3\">1,0,0</node>\n"
-      "      <node id=\"12\">0,1,0</node>\n      <node id=\"5\">0,0,1</node>\n"
-      "    </Nodes>\n"
-      "    <Elements type=\"tet4\" name=\"part\">\n      <elem id=\"42\">7,3,12,5</elem>\n    </Elements>\n"
+  s.mesh = std::string(feb_test::kSingleTetMesh) +
       "    <NodeSet name=\"base\"><n id=\"7\"/><n id=\"3\"/><n id=\"12\"/></NodeSet>\n"
       "    <NodeSet name=\"top\">5</NodeSet>\n";
   s.boundary =

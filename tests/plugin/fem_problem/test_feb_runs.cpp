@@ -42,12 +42,7 @@ const jawsim::fem::FieldData& field(const std::vector<jawsim::fem::FieldData>& f
 /// stretched along z to λ = 1.5 with the lateral faces free.
 FebSections singleTet() {
   FebSections s;
-  s.mesh =
-      "    <Nodes name=\"tet\">\n"
-      "      <node id=\"7\">0,0,0</node>\n      <node id=\"3\">1,0,0</node>\n"
-      "      <node id=\"12\">0,1,0</node>\n      <node id=\"5\">0,0,1</node>\n"
-      "    </Nodes>\n"
-      "    <Elements type=\"tet4\" name=\"part\">\n      <elem id=\"42\">7,3,12,5</elem>\n    </Elements>\n"
+  s.mesh = std::string(feb_test::kSingleTetMesh) +
       "    <NodeSet name=\"x0\"><n id=\"7\"/><n id=\"12\"/><n id=\"5\"/></NodeSet>\n"
       "    <NodeSet name=\"y0\">7, 3, 5</NodeSet>\n"
       "    <NodeSet name=\"z0\"><n id=\"7\"/><n id=\"3\"/><n id=\"12\"/></NodeSet>\n"
