@@ -1,5 +1,9 @@
 # jawsim::plugin and the `jawsim` executable.
 find_package(tinyxml2 REQUIRED)
+find_package(urdfdom REQUIRED)
+if(NOT TARGET jawsim_simbody)
+  message(FATAL_ERROR "jawsim: the plugin needs Simbody 3.7 (Debian: libsimbody-dev)")
+endif()
 
 file(GLOB_RECURSE JAWSIM_PLUGIN_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp")
 add_library(plugin ${JAWSIM_PLUGIN_SOURCES})
@@ -8,7 +12,8 @@ set_target_properties(plugin PROPERTIES OUTPUT_NAME jawsim_plugin EXPORT_NAME pl
 target_include_directories(plugin PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(plugin PUBLIC jawsim::fem_disk tinyxml2::tinyxml2
+target_link_libraries(plugin PUBLIC jawsim::fem_disk tinyxml2::tinyxml2 jawsim_simbody
+                             PRIVATE urdfdom::urdfdom_model
                              PRIVATE $<BUILD_INTERFACE:jawsim_warnings>)
 target_compile_definitions(plugin PRIVATE JAWSIM_VERSION="${PROJECT_VERSION}")
 
