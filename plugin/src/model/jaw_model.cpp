@@ -15,12 +15,12 @@ int findByName(const Items& items, const std::string& name) {
 
 }  // namespace
 
-int JawModel::findBody(const std::string& name) const { return findByName(bodies, name); }
-int JawModel::findMuscle(const std::string& name) const { return findByName(muscles, name); }
-int JawModel::findMuscleGroup(const std::string& name) const {
-  return findByName(muscle_groups, name);
+int JawModel::findBody(const std::string& wanted) const { return findByName(bodies, wanted); }
+int JawModel::findMuscle(const std::string& wanted) const { return findByName(muscles, wanted); }
+int JawModel::findMuscleGroup(const std::string& wanted) const {
+  return findByName(muscle_groups, wanted);
 }
-int JawModel::findMarker(const std::string& name) const { return findByName(markers, name); }
+int JawModel::findMarker(const std::string& wanted) const { return findByName(markers, wanted); }
 
 void calcInitialBodyPose(const JawModel& model, int body, Eigen::Matrix3d* R_GB,
                          Eigen::Vector3d* p_GB_m) {

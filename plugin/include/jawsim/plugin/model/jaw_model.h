@@ -172,10 +172,10 @@ struct JawModel {
   int mandible = -1;                               ///< the floating jaw body
 
   /// Index lookups by name; −1 when absent.
-  int findBody(const std::string& name) const;
-  int findMuscle(const std::string& name) const;
-  int findMuscleGroup(const std::string& name) const;
-  int findMarker(const std::string& name) const;
+  int findBody(const std::string& wanted) const;
+  int findMuscle(const std::string& wanted) const;
+  int findMuscleGroup(const std::string& wanted) const;
+  int findMarker(const std::string& wanted) const;
 };
 
 /// The world position [m] of a body point at the model's initial pose (the URDF joint
