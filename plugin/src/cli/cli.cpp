@@ -17,6 +17,9 @@
 #include "jawsim/plugin/fem_problem/feb_reader.h"
 #include "jawsim/plugin/fem_problem/problem_runner.h"
 #include "jawsim/plugin/fem_problem/problem_xml_reader.h"
+#include "jawsim/plugin/output/progress_reporter.h"
+#include "jawsim/plugin/run/scenario_run.h"
+#include "jawsim/plugin/scenario/scenario_reader.h"
 #include "jawsim/plugin/version.h"
 #include "jawsim/plugin/xml/strict_xml.h"
 
@@ -57,6 +60,18 @@ const char* kFemUsage =
     "  --out DIR   output folder (default: results/<problem name>)\n"
     "  --quiet     print only the final summary\n"
     "  --threads N assembly threads (default: the OpenMP default; results do not depend on it)\n";
+
+const char* kRunUsage =
+    "usage: jawsim run SCENARIO.xml [--out DIR] [--model MODEL.urdf] [--strict] [--quiet]\n"
+    "\n"
+    "Runs a forward-dynamics experiment (docs/scenario-format.md) on a jaw model\n"
+    "(docs/model-format.md) and writes states.sto, muscles.sto, ligaments.sto, contact.sto\n"
+    "and summary.json into DIR. Shows a progress bar with ETA on a terminal.\n"
+    "\n"
+    "  --out DIR           output folder (default: results/<scenario name>)\n"
+    "  --model MODEL.urdf  run on this model instead of the scenario's\n"
+    "  --strict            unknown model elements or attributes are errors, not warnings\n"
+    "  --quiet             print only the final summary\n";
 
 /// Command-line options of one subcommand: positional arguments and --name value pairs.
 struct ParsedArgs {
@@ -228,6 +243,27 @@ int runFem(const std::vector<std::string>& args, std::ostream& out) {
   return kExitOk;
 }
 
+int runRun(const std::vector<std::string>& args, std::ostream& out) {
+  const ParsedArgs parsed = parseArgs(args, "run", {"--out", "--model"}, {"--quiet", "--strict"});
+  if (parsed.help) {
+    out << kRunUsage;
+    return kExitOk;
+  }
+  if (parsed.positional.size() != 1) throw UsageError("give exactly one SCENARIO.xml", "run");
+  const scenario::Scenario scenario = scenario::readScenario(parsed.positional.front());
+  run::RunOptions options;
+  options.out_dir = parsed.option("--out").value_or((std::filesystem::path("results") / scenario.name).string());
+  if (const std::optional<std::string> model = parsed.option("--model")) options.model_file = *model;
+  options.strict_model = parsed.flag("--strict");
+  if (!parsed.flag("--quiet")) {
+    options.progress = &out;
+    options.interactive_progress = output::ProgressReporter::isTerminal(out);
+  }
+  const run::RunResult result = run::runScenario(scenario, options);
+  out << result.summary.dump(2) << "\n" << "results: " << options.out_dir.string() << "\n";
+  return result.completed ? kExitOk : kExitRuntimeFailure;
+}
+
 }  // namespace
 
 std::string usageText() {
@@ -239,6 +275,8 @@ std::string usageText() {
          "commands:\n"
          "  fem PROBLEM.(xml|feb) [--out DIR] [--quiet] [--threads N]\n"
          "                                          run a standalone FE problem (jawsim or FEBio)\n"
+         "  run SCENARIO.xml [--out DIR] [--model MODEL.urdf]\n"
+         "                                          run a forward-dynamics jaw experiment\n"
          "  mesh SURFACE -o OUT [--max-volume V] [--min-ratio Q] [--scale S]\n"
          "                                          tet-mesh a closed surface with tetgen\n"
          "  version                                 print the version\n"
@@ -267,6 +305,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     }
     if (command == "mesh") return runMesh(rest, out);
     if (command == "fem") return runFem(rest, out);
+    if (command == "run") return runRun(rest, out);
     err << prefix << "unknown command '" << command << "'. Run 'jawsim --help' for the commands.\n";
     return kExitInputError;
   } catch (const UsageError& error) {

@@ -1,0 +1,180 @@
+#include "jawsim/plugin/integrate/backward_euler_stepper.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+#include <utility>
+
+#include "jawsim/fem_disk/core/error.h"
+
+namespace jawsim::plugin::integrate {
+namespace {
+
+double maxAbs(const SimTK::Vector& v) {
+  double m = 0;
+  for (int i = 0; i < v.size(); ++i) m = std::max(m, std::abs(v[i]));
+  return m;
+}
+
+bool allFinite(const SimTK::Vector& v) {
+  for (int i = 0; i < v.size(); ++i) {
+    if (!std::isfinite(v[i])) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+BackwardEulerStepper::BackwardEulerStepper(const SimTK::MultibodySystem& system,
+                                           const BackwardEulerSettings& settings)
+    : system_(system), settings_(settings) {
+  JAWSIM_ASSERT(settings.step_s > 0 && settings.min_step_s > 0 && settings.max_iterations > 0);
+}
+
+void BackwardEulerStepper::initialize(const SimTK::State& state) {
+  state_ = state;
+  system_.realize(state_, SimTK::Stage::Acceleration);
+  trial_ = state_;
+  jacobian_valid_ = false;
+  stats_ = {};
+}
+
+void BackwardEulerStepper::setTrial(const SimTK::Vector& u, const SimTK::Vector& z, double h) {
+  const SimTK::SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
+  matter.multiplyByN(state_, false, u, qdot_per_u_);  // N(q_n)·u
+  trial_.setTime(state_.getTime() + h);
+  trial_.updQ() = state_.getQ() + h * qdot_per_u_;
+  trial_.updU() = u;
+  trial_.updZ() = z;
+  system_.realize(trial_, SimTK::Stage::Time);
+  matter.normalizeQuaternions(trial_);
+}
+
+void BackwardEulerStepper::evaluate(const SimTK::Vector& u, const SimTK::Vector& z, double h) {
+  setTrial(u, z, h);
+  system_.realize(trial_, SimTK::Stage::Acceleration);
+  ++stats_.realizations;
+}
+
+void BackwardEulerStepper::updateJacobian(const SimTK::Vector& u, const SimTK::Vector& z,
+                                          double h) {
+  const int nu = u.size();
+  const int nz = z.size();
+  evaluate(u, z, h);
+  const SimTK::Vector udot0 = trial_.getUDot();
+  const SimTK::Vector zdot0 = trial_.getZDot();
+  jacobian_.resize(nu, nu);
+  SimTK::Vector u_plus = u;
+  for (int j = 0; j < nu; ++j) {
+    const double du = 1e-7 * std::max(1.0, std::abs(u[j]));
+    u_plus[j] = u[j] + du;
+    evaluate(u_plus, z, h);
+    // r_u = u − u_n − h·u̇  ⇒  ∂r_u/∂u_j = e_j − h·∂u̇/∂u_j.
+    for (int i = 0; i < nu; ++i) {
+      jacobian_(i, j) = (i == j ? 1.0 : 0.0) - h * (trial_.getUDot()[i] - udot0[i]) / du;
+    }
+    u_plus[j] = u[j];
+  }
+  z_diagonal_.resize(nz);
+  if (nz > 0) {
+    SimTK::Vector z_plus = z;
+    SimTK::Vector dz(nz);
+    for (int i = 0; i < nz; ++i) {
+      dz[i] = 1e-7 * std::max(1.0, std::abs(z[i]));
+      z_plus[i] += dz[i];
+    }
+    evaluate(u, z_plus, h);
+    for (int i = 0; i < nz; ++i) {
+      z_diagonal_[i] = 1.0 - h * (trial_.getZDot()[i] - zdot0[i]) / dz[i];
+      if (!(std::abs(z_diagonal_[i]) > 1e-12)) z_diagonal_[i] = 1.0;
+    }
+  }
+  jacobian_lu_.compute(jacobian_);
+  jacobian_h_ = h;
+  jacobian_valid_ = true;
+  ++stats_.jacobian_updates;
+}
+
+bool BackwardEulerStepper::tryStep(double h) {
+  const int nu = state_.getNU();
+  const int nz = state_.getNZ();
+  // Explicit predictor from the accelerations at t_n.
+  SimTK::Vector u = state_.getU() + h * state_.getUDot();
+  SimTK::Vector z = state_.getZ() + h * state_.getZDot();
+  bool fresh_jacobian = false;
+  if (!jacobian_valid_ || jacobian_h_ != h) {
+    updateJacobian(u, z, h);
+    fresh_jacobian = true;
+  }
+  Eigen::VectorXd residual(nu);
+  for (int iteration = 1; iteration <= settings_.max_iterations; ++iteration) {
+    evaluate(u, z, h);
+    ++stats_.newton_iterations;
+    const SimTK::Vector& udot = trial_.getUDot();
+    const SimTK::Vector& zdot = trial_.getZDot();
+    if (!allFinite(udot) || !allFinite(zdot)) return false;
+    for (int i = 0; i < nu; ++i) residual[i] = u[i] - state_.getU()[i] - h * udot[i];
+    const Eigen::VectorXd du = -jacobian_lu_.solve(residual);
+    double max_du = 0, max_dz = 0;
+    for (int i = 0; i < nu; ++i) {
+      u[i] += du[i];
+      max_du = std::max(max_du, std::abs(du[i]));
+    }
+    for (int i = 0; i < nz; ++i) {
+      const double dz = -(z[i] - state_.getZ()[i] - h * zdot[i]) / z_diagonal_[i];
+      z[i] += dz;
+      max_dz = std::max(max_dz, std::abs(dz));
+    }
+    if (!std::isfinite(max_du) || !std::isfinite(max_dz)) return false;
+    const bool converged =
+        max_du <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(u) &&
+        max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(z);
+    if (converged) {
+      // The accepted state: discrete variables that Simbody updates once per step (such as a
+      // cable path's continuation data) are advanced before its final realization.
+      setTrial(u, z, h);
+      trial_.autoUpdateDiscreteVariables();
+      system_.realize(trial_, SimTK::Stage::Acceleration);
+      ++stats_.realizations;
+      if (!allFinite(trial_.getUDot()) || !allFinite(trial_.getZDot())) return false;
+      // A move keeps the realized cache (a copy would drop it). The old state becomes the next
+      // trial, whose q, u, z and t are all overwritten before use; its discrete variables are
+      // one step old, which only matters for hints such as a cable's continuation data.
+      std::swap(state_, trial_);
+      // Slow convergence means the Jacobian has gone stale: form a new one next step.
+      if (iteration > 4) jacobian_valid_ = false;
+      ++stats_.steps;
+      return true;
+    }
+    // Modified Newton stalls with an old Jacobian (contact made or broken): refresh it once.
+    if (iteration == 4 && !fresh_jacobian) {
+      updateJacobian(u, z, h);
+      fresh_jacobian = true;
+    }
+  }
+  jacobian_valid_ = false;
+  return false;
+}
+
+void BackwardEulerStepper::advance(double h) {
+  if (tryStep(h)) return;
+  ++stats_.step_cuts;
+  if (0.5 * h < settings_.min_step_s) {
+    throw std::runtime_error("backward Euler failed at t = " + std::to_string(state_.getTime()) +
+                             " s with a step of " + std::to_string(h) +
+                             " s, the smallest allowed (Newton did not converge or the state "
+                             "became non-finite)");
+  }
+  advance(0.5 * h);  // the step is cut in halves until each part succeeds
+  advance(0.5 * h);
+}
+
+void BackwardEulerStepper::stepTo(double time_s) {
+  const double h_nominal = settings_.step_s;
+  while (state_.getTime() < time_s - 1e-9 * h_nominal) {
+    advance(std::min(h_nominal, time_s - state_.getTime()));
+  }
+}
+
+}  // namespace jawsim::plugin::integrate

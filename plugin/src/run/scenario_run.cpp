@@ -1,0 +1,317 @@
+#include "jawsim/plugin/run/scenario_run.h"
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <vector>
+
+#include <Simbody.h>
+#include <tinyxml2.h>
+
+#include "jawsim/fem_disk/core/error.h"
+#include "jawsim/plugin/integrate/backward_euler_stepper.h"
+#include "jawsim/plugin/integrate/simbody_integrator.h"
+#include "jawsim/plugin/model/model_loader.h"
+#include "jawsim/plugin/muscle/excitation_source.h"
+#include "jawsim/plugin/output/progress_reporter.h"
+#include "jawsim/plugin/output/run_recorder.h"
+#include "jawsim/plugin/output/sto_writer.h"
+#include "jawsim/plugin/scenario/excitation_schedule.h"
+#include "jawsim/plugin/system/jaw_system.h"
+
+namespace jawsim::plugin::run {
+namespace {
+
+/// The scenario's excitations as the muscles see them; zero before t = 0 (while settling).
+class ScheduledExcitation : public muscle::ExcitationSource {
+ public:
+  explicit ScheduledExcitation(scenario::ExcitationSchedule schedule)
+      : schedule_(std::move(schedule)) {}
+  void calcExcitations(double time_s, std::vector<double>* excitations) const override {
+    if (time_s < 0) {
+      excitations->assign(schedule_.getNumMuscles(), 0.0);
+      return;
+    }
+    schedule_.calcExcitations(time_s, excitations);
+  }
+
+ private:
+  scenario::ExcitationSchedule schedule_;
+};
+
+std::string formatXyz(const Eigen::Vector3d& v) {
+  return output::formatDouble(v.x()) + " " + output::formatDouble(v.y()) + " " +
+         output::formatDouble(v.z());
+}
+
+/// A body offset becomes an override of its URDF joint's origin (so that lengths resolved at
+/// the initial pose, such as lopt = initial length, see the moved body as the lineage does).
+model::ModelOverride makeBodyOffsetOverride(const std::filesystem::path& urdf,
+                                            const scenario::BodyOffset& offset) {
+  tinyxml2::XMLDocument document;
+  JAWSIM_THROW_UNLESS(document.LoadFile(urdf.string().c_str()) == tinyxml2::XML_SUCCESS,
+                      urdf.string(), "the model file cannot be read as XML",
+                      "check the <model file> path of the scenario");
+  const tinyxml2::XMLElement* robot = document.FirstChildElement("robot");
+  for (const tinyxml2::XMLElement* joint = robot ? robot->FirstChildElement("joint") : nullptr;
+       joint != nullptr; joint = joint->NextSiblingElement("joint")) {
+    const tinyxml2::XMLElement* child = joint->FirstChildElement("child");
+    if (child == nullptr || child->Attribute("link") == nullptr ||
+        offset.body != child->Attribute("link")) {
+      continue;
+    }
+    const char* type = joint->Attribute("type");
+    const char* name = joint->Attribute("name");
+    JAWSIM_THROW_UNLESS(type != nullptr && std::string(type) == "fixed" && name != nullptr,
+                        offset.source, "body '" + offset.body + "' is not on a fixed joint",
+                        "offset only welded bodies (for the mandible use <initial_pose>)");
+    Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
+    if (const tinyxml2::XMLElement* origin = joint->FirstChildElement("origin")) {
+      if (const char* text = origin->Attribute("xyz")) {
+        std::sscanf(text, "%lf %lf %lf", &xyz.x(), &xyz.y(), &xyz.z());
+      }
+    }
+    xyz += offset.translation_P_m;
+    return {"robot/joint[@name='" + std::string(name) + "']/origin", "xyz", formatXyz(xyz)};
+  }
+  throw InputError(offset.source, "the model has no joint whose child link is '" + offset.body + "'",
+                   "name a link of the model that has a fixed joint with an <origin>");
+}
+
+/// Moves the mandible by the scenario's rigid offset: p' = c + R(p − c) + t in G.
+void applyMandibleOffset(const system::JawSystem& jaw, const scenario::MandibleOffset& offset,
+                         SimTK::State* state) {
+  const model::JawModel& model = jaw.getModel();
+  const SimTK::MobilizedBody& mandible = jaw.getMobilizedBody(model.mandible);
+  jaw.getSystem().realize(*state, SimTK::Stage::Position);
+  const SimTK::Transform X_GB0 = mandible.getBodyTransform(*state);
+  const Eigen::Vector3d p0(X_GB0.p()[0], X_GB0.p()[1], X_GB0.p()[2]);
+  const Eigen::Vector3d c = offset.rotation_center_G_m.value_or(p0);
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(offset.rotation_angle_rad, offset.rotation_axis_G).toRotationMatrix();
+  const Eigen::Vector3d p1 = c + R * (p0 - c) + offset.translation_G_m;
+  SimTK::Mat33 R_sim;
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) R_sim(i, j) = R(i, j);
+  }
+  const SimTK::Transform X_GB1(SimTK::Rotation(R_sim, true) * X_GB0.R(),
+                               SimTK::Vec3(p1.x(), p1.y(), p1.z()));
+  // The Free mobilizer's q = 0 is the initial pose, so q must fit X_GB0⁻¹·X_GB1.
+  mandible.setQToFitTransform(*state, ~X_GB0 * X_GB1);
+  jaw.getSystem().realize(*state, SimTK::Stage::Position);
+}
+
+std::string integratorName(scenario::IntegratorType type);
+
+/// The two kinds of time stepping behind one face: Simbody's error-controlled integrators and
+/// jawsim's fixed-step backward Euler.
+class Advancer {
+ public:
+  virtual ~Advancer() = default;
+  virtual void initialize(const SimTK::State& state) = 0;
+  /// Advances to `time_s`; throws std::runtime_error when the integration fails.
+  virtual void stepTo(double time_s) = 0;
+  virtual const SimTK::State& getState() const = 0;
+  virtual long long getNumSteps() const = 0;
+  virtual void addStatistics(output::JsonValue* summary) const = 0;
+};
+
+class SimbodyAdvancer final : public Advancer {
+ public:
+  SimbodyAdvancer(const SimTK::System& system, const std::string& name, double accuracy,
+                  double max_step_s)
+      : integrator_(integrate::makeSimbodyIntegrator(system, name, accuracy, max_step_s)) {}
+  void initialize(const SimTK::State& state) override { integrator_->initialize(state); }
+  void stepTo(double time_s) override {
+    integrator_->stepTo(time_s);
+    if (integrator_->isSimulationOver() &&
+        integrator_->getTerminationReason() != SimTK::Integrator::ReachedFinalTime) {
+      throw std::runtime_error("the integrator stopped at t = " +
+                               output::formatDouble(integrator_->getTime()) + " s: " +
+                               SimTK::Integrator::getTerminationReasonString(
+                                   integrator_->getTerminationReason()));
+    }
+  }
+  const SimTK::State& getState() const override { return integrator_->getState(); }
+  long long getNumSteps() const override { return integrator_->getNumStepsTaken(); }
+  void addStatistics(output::JsonValue* summary) const override {
+    summary->set("realizations", static_cast<long long>(integrator_->getNumRealizations()))
+        .set("step_attempts", static_cast<long long>(integrator_->getNumStepsAttempted()));
+  }
+
+ private:
+  std::unique_ptr<SimTK::Integrator> integrator_;
+};
+
+class BackwardEulerAdvancer final : public Advancer {
+ public:
+  BackwardEulerAdvancer(const SimTK::MultibodySystem& system, double step_s)
+      : stepper_(system, makeSettings(step_s)) {}
+  void initialize(const SimTK::State& state) override { stepper_.initialize(state); }
+  void stepTo(double time_s) override { stepper_.stepTo(time_s); }
+  const SimTK::State& getState() const override { return stepper_.getState(); }
+  long long getNumSteps() const override { return stepper_.getStats().steps; }
+  void addStatistics(output::JsonValue* summary) const override {
+    const integrate::BackwardEulerStats& stats = stepper_.getStats();
+    summary->set("realizations", stats.realizations)
+        .set("newton_iterations", stats.newton_iterations)
+        .set("jacobian_updates", stats.jacobian_updates)
+        .set("step_cuts", stats.step_cuts);
+  }
+
+ private:
+  static integrate::BackwardEulerSettings makeSettings(double step_s) {
+    integrate::BackwardEulerSettings settings;
+    settings.step_s = step_s;
+    return settings;
+  }
+  integrate::BackwardEulerStepper stepper_;
+};
+
+std::unique_ptr<Advancer> makeAdvancer(const SimTK::MultibodySystem& system,
+                                       const scenario::Scenario& scenario) {
+  if (scenario.integrator.type == scenario::IntegratorType::kBackwardEuler) {
+    return std::make_unique<BackwardEulerAdvancer>(system, scenario.step_s);
+  }
+  return std::make_unique<SimbodyAdvancer>(system, integratorName(scenario.integrator.type),
+                                           scenario.integrator.accuracy, scenario.step_s);
+}
+
+std::string integratorName(scenario::IntegratorType type) {
+  switch (type) {
+    case scenario::IntegratorType::kRungeKuttaMerson: return "rk-merson";
+    case scenario::IntegratorType::kCPodes: return "cpodes";
+    case scenario::IntegratorType::kBackwardEuler: return "backward-euler";
+  }
+  return "?";
+}
+
+}  // namespace
+
+RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& options) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  const std::filesystem::path model_file = options.model_file.value_or(scenario.model_file);
+
+  model::LoadOptions load;
+  load.strict = options.strict_model;
+  for (const scenario::ScenarioOverride& o : scenario.overrides) {
+    load.overrides.push_back({o.path, o.attribute, o.value});
+  }
+  for (const scenario::BodyOffset& offset : scenario.body_offsets) {
+    load.overrides.push_back(makeBodyOffsetOverride(model_file, offset));
+  }
+  model::LoadReport report;
+  const std::shared_ptr<const model::JawModel> model = model::loadJawModel(model_file, load, &report);
+  if (options.progress != nullptr) {
+    for (const std::string& warning : report.warnings) *options.progress << "warning: " << warning << "\n";
+  }
+
+  const std::string integrator_name = integratorName(scenario.integrator.type);
+
+  const scenario::TargetResolver resolve = [&model](const std::string& target) {
+    if (const int m = model->findMuscle(target); m >= 0) return std::vector<int>{m};
+    if (const int g = model->findMuscleGroup(target); g >= 0) return model->muscle_groups[g].muscles;
+    throw std::invalid_argument("'" + target + "' is neither a muscle nor a muscle group of " +
+                                model->source_file.string());
+  };
+  auto excitation = std::make_shared<ScheduledExcitation>(scenario::ExcitationSchedule(
+      scenario.excitations, static_cast<int>(model->muscles.size()), resolve));
+
+  system::SystemOptions system_options;
+  system_options.gravity = scenario.gravity_enabled;
+  system::JawSystem jaw(model, excitation, system_options);
+  SimTK::State state = jaw.makeInitialState();
+  if (scenario.initial_pose.mandible_offset) {
+    applyMandibleOffset(jaw, *scenario.initial_pose.mandible_offset, &state);
+  }
+
+  output::JsonValue summary = output::JsonValue::object();
+  summary.set("status", "running")
+      .set("scenario", scenario.name)
+      .set("scenario_file", scenario.source_file.string())
+      .set("model", model->name)
+      .set("model_file", model_file.string())
+      .set("integrator", integrator_name)
+      .set("accuracy", scenario.integrator.accuracy)
+      .set("gravity", scenario.gravity_enabled);
+
+  output::RecordedTables tables;
+  tables.states = scenario.outputs.states;
+  tables.muscles = scenario.outputs.muscles;
+  tables.ligaments = scenario.outputs.ligaments;
+  tables.contact = scenario.outputs.contact;
+  output::RunRecorder recorder(jaw, tables);
+
+  long long steps = 0;
+  std::string failure;
+  try {
+    if (scenario.initial_pose.settle) {
+      // Settle with zero excitation over [−T, 0], so the recorded run starts at t = 0.
+      state.setTime(-scenario.initial_pose.settle_time_s);
+      std::unique_ptr<Advancer> settler = makeAdvancer(jaw.getSystem(), scenario);
+      settler->initialize(state);
+      settler->stepTo(0.0);
+      steps += settler->getNumSteps();
+      state = settler->getState();
+      state.setTime(0.0);
+      summary.set("settle_time_s", scenario.initial_pose.settle_time_s);
+    }
+    std::unique_ptr<Advancer> advancer = makeAdvancer(jaw.getSystem(), scenario);
+    advancer->initialize(state);
+    output::ProgressReporter progress(options.progress, scenario.duration_s,
+                                      options.interactive_progress);
+    const double sample_dt = 1.0 / scenario.outputs.sampling_hz;
+    const long long samples = static_cast<long long>(std::llround(scenario.duration_s / sample_dt));
+    auto record = [&](const SimTK::State& s) {
+      jaw.getSystem().realize(s, SimTK::Stage::Acceleration);
+      recorder.record(s);
+    };
+    record(advancer->getState());
+    try {
+      for (long long k = 1; k <= samples; ++k) {
+        advancer->stepTo(std::min(scenario.duration_s, static_cast<double>(k) * sample_dt));
+        const SimTK::State& s = advancer->getState();
+        for (SimTK::Real value : s.getQ()) {
+          if (!std::isfinite(value)) {
+            throw std::runtime_error("the state became non-finite at t = " +
+                                     output::formatDouble(s.getTime()) +
+                                     " s (try a smaller step or a tighter accuracy)");
+          }
+        }
+        record(s);
+        progress.update(s.getTime());
+      }
+    } catch (const std::exception& e) {
+      failure = e.what();
+    }
+    progress.finish();
+    steps += advancer->getNumSteps();
+    advancer->addStatistics(&summary);
+  } catch (const std::exception& e) {
+    failure = e.what();
+  }
+
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const double simulated_s = recorder.getLastTime();
+  summary.set("status", failure.empty() ? "completed" : "failed");
+  if (!failure.empty()) summary.set("error", failure);
+  summary.set("simulated_time_s", simulated_s)
+      .set("wall_time_s", wall_s)
+      .set("steps", steps)
+      .set("real_time_factor", wall_s > 0 ? simulated_s / wall_s : 0.0)
+      .set("samples", recorder.getNumSamples());
+  recorder.addSummaryKeys(&summary);
+
+  if (options.write_files) {
+    std::filesystem::create_directories(options.out_dir);
+    recorder.writeTables(options.out_dir);
+    output::writeJsonFile(options.out_dir / "summary.json", summary);
+  }
+  RunResult result;
+  result.completed = failure.empty();
+  result.summary = std::move(summary);
+  return result;
+}
+
+}  // namespace jawsim::plugin::run
