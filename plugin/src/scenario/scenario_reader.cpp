@@ -284,7 +284,8 @@ void checkSamplingAgainstStep(const Scenario& scenario, const std::optional<Stri
                          " s) is longer than the default output period " +
                          formatDouble(period_s) + " s (sampling_hz = " +
                          formatDouble(scenario.outputs.sampling_hz) + ")",
-                     "add <outputs sampling_hz=\"...\"/> with " + fix);
+                     "add <outputs sampling_hz=\"...\"/> of at most 1/step_s = " +
+                         formatDouble(1.0 / scenario.step_s) + " Hz, or shorten step_s");
 }
 
 BodyOffset readBodyOffset(const StrictElement& element) {
