@@ -243,7 +243,9 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
   output::RunRecorder recorder(jaw, tables);
 
   long long steps = 0;
+  double integration_wall_s = 0;
   std::string failure;
+  const auto integration_start = std::chrono::steady_clock::now();
   try {
     if (scenario.initial_pose.settle) {
       // Settle with zero excitation over [−T, 0], so the recorded run starts at t = 0.
@@ -285,6 +287,8 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
       failure = e.what();
     }
     progress.finish();
+    integration_wall_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - integration_start).count();
     steps += advancer->getNumSteps();
     advancer->addStatistics(&summary);
   } catch (const std::exception& e) {
@@ -299,7 +303,8 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
   summary.set("simulated_time_s", simulated_s)
       .set("wall_time_s", wall_s)
       .set("steps", steps)
-      .set("real_time_factor", wall_s > 0 ? simulated_s / wall_s : 0.0)
+      .set("integration_wall_time_s", integration_wall_s)
+      .set("real_time_factor", integration_wall_s > 0 ? simulated_s / integration_wall_s : 0.0)
       .set("samples", recorder.getNumSamples());
   recorder.addSummaryKeys(&summary);
 

@@ -125,6 +125,7 @@ TmjSample JawSystem::calcTmjSample(const SimTK::State& state, int contact) const
   TmjSample sample;
   const contact::TmjContactKinematics k = tmj_contacts_[contact].calcKinematics(state);
   sample.force_on_mandible_G_N = k.force_on_mandible_G_N;
+  sample.contact_point_G_m = k.p_G_contact_m;
   sample.penetration_m = std::isfinite(k.geometry.penetration_m) ? k.geometry.penetration_m : 0.0;
   return sample;
 }

@@ -41,6 +41,7 @@ struct LigamentSample {
 /// One rigid TMJ contact (Velocity): the force the skull applies to the mandible.
 struct TmjSample {
   SimTK::Vec3 force_on_mandible_G_N{0};
+  SimTK::Vec3 contact_point_G_m{0};   ///< where the force acts (0 without contact)
   double penetration_m = 0;
 };
 

@@ -1,0 +1,92 @@
+// Maximal clenching in rigid-TMJ mode on the anatomical model (issue 3): the mandible stops at
+// occlusion, and at steady state the bite force balances the muscle and joint forces:
+// Newton–Euler on the mandible, ΣF = 0 and ΣM = 0, with every term computed from the force
+// elements' own outputs (muscle tensions along their lines, bite-plane normal forces, TMJ
+// contact forces, gravity).
+
+#include <gtest/gtest.h>
+
+#include "jawsim/plugin/integrate/backward_euler_stepper.h"
+#include "jawsim/plugin/model/model_loader.h"
+#include "jawsim/plugin/muscle/excitation_source.h"
+#include "jawsim/plugin/system/jaw_system.h"
+#include "scenario_test_support.h"
+
+namespace {
+
+using jawsim::plugin::system::JawSystem;
+
+SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+TEST(ClenchRigid, StopsAtOcclusionAndTheBiteForceBalancesMusclesAndJoints) {
+  SKIP_WITHOUT_CONVERTED_MODEL();
+  const auto model = jawsim::plugin::model::loadJawModel(scenario_test::convertedModel(), {});
+  const int closers = model->findMuscleGroup("closers");
+  ASSERT_GE(closers, 0);
+  std::vector<double> u(model->muscles.size(), 0.0);
+  for (int m : model->muscle_groups[closers].muscles) u[m] = 1.0;
+  JawSystem jaw(model, std::make_shared<jawsim::plugin::muscle::ConstantExcitation>(u));
+  SimTK::State state = jaw.makeInitialState();
+  for (int m : model->muscle_groups[closers].muscles) jaw.getActivations().setActivation(state, m, 1.0);
+  jawsim::plugin::integrate::BackwardEulerStepper stepper(jaw.getSystem(), {});
+  stepper.initialize(state);
+  stepper.stepTo(0.4);
+  const SimTK::State& s = stepper.getState();
+  jaw.getSystem().realize(s, SimTK::Stage::Acceleration);
+
+  const SimTK::MobilizedBody& mandible = jaw.getMobilizedBody(model->mandible);
+  // At rest at occlusion: no velocity left, and the incisors closed to within a millimetre.
+  EXPECT_LT(mandible.getBodyOriginVelocity(s).norm(), 1e-4);
+  EXPECT_LT(jaw.calcInterincisalGap(s), 1e-3);
+
+  const SimTK::Vec3 com = mandible.findMassCenterLocationInGround(s);
+  SimTK::Vec3 force(0), moment(0), muscle_force(0);
+  auto add = [&](const SimTK::Vec3& f, const SimTK::Vec3& at) {
+    force += f;
+    moment += (at - com) % f;
+  };
+  for (int m = 0; m < static_cast<int>(model->muscles.size()); ++m) {
+    const auto& spec = model->muscles[m];
+    const SimTK::Vec3 p_o = jaw.getMobilizedBody(spec.origin.body).findStationLocationInGround(s, toVec3(spec.origin.p_B_m));
+    const SimTK::Vec3 p_i = jaw.getMobilizedBody(spec.insertion.body).findStationLocationInGround(s, toVec3(spec.insertion.p_B_m));
+    const double tension = jaw.calcMuscleSample(s, m).tension_N;
+    // The tension pulls the mandible's end of the line toward the other end.
+    const SimTK::Vec3 on_insertion = tension * (p_o - p_i) / (p_o - p_i).norm();
+    if (spec.insertion.body == model->mandible) {
+      add(on_insertion, p_i);
+      muscle_force += on_insertion;
+    }
+    if (spec.origin.body == model->mandible) {
+      add(-on_insertion, p_o);
+      muscle_force -= on_insertion;
+    }
+  }
+  SimTK::Vec3 bite(0);
+  double bite_total = 0;
+  for (int b = 0; b < static_cast<int>(model->bite_planes.size()); ++b) {
+    const auto& plane = model->bite_planes[b];
+    const double f = jaw.calcBiteForce(s, b);
+    const SimTK::Vec3 n = toVec3(plane.normal_B);  // the planes are on the skull, i.e. in G
+    add(f * n, mandible.findStationLocationInGround(s, toVec3(plane.point.p_B_m)));
+    bite += f * n;
+    bite_total += f;
+  }
+  SimTK::Vec3 tmj(0);
+  for (int c = 0; c < static_cast<int>(model->tmj_contacts.size()); ++c) {
+    const auto sample = jaw.calcTmjSample(s, c);
+    add(sample.force_on_mandible_G_N, sample.contact_point_G_m);
+    tmj += sample.force_on_mandible_G_N;
+  }
+  add(model->bodies[model->mandible].mass_kg * toVec3(model->gravity_G_m_per_s2), com);
+  for (int l = 0; l < static_cast<int>(model->ligaments.size()); ++l) {
+    EXPECT_EQ(jaw.calcLigamentSample(s, l).tension_N, 0.0) << "ligament taut: add it to the balance";
+  }
+
+  EXPECT_GT(bite_total, 100.0) << "a maximal clench should bite with more than 100 N";
+  EXPECT_GT(tmj.norm(), 10.0);
+  EXPECT_LT(force.norm(), 1e-3 * muscle_force.norm())
+      << "sum of forces " << force << " (muscles " << muscle_force << ", bite " << bite << ", TMJ " << tmj << ")";
+  EXPECT_LT(moment.norm(), 1e-3 * muscle_force.norm() * 0.05) << "sum of moments about the COM " << moment;
+}
+
+}  // namespace
