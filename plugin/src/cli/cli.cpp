@@ -20,6 +20,8 @@
 #include "jawsim/plugin/output/progress_reporter.h"
 #include "jawsim/plugin/run/scenario_run.h"
 #include "jawsim/plugin/scenario/scenario_reader.h"
+#include "jawsim/plugin/model/model_loader.h"
+#include "jawsim/plugin/model/model_summary.h"
 #include "jawsim/plugin/version.h"
 #include "jawsim/plugin/xml/strict_xml.h"
 
@@ -72,6 +74,17 @@ const char* kRunUsage =
     "  --model MODEL.urdf  run on this model instead of the scenario's\n"
     "  --strict            unknown model elements or attributes are errors, not warnings\n"
     "  --quiet             print only the final summary\n";
+const char* kValidateUsage =
+    "usage: jawsim validate MODEL.urdf [--strict]\n"
+    "\n"
+    "Loads a jaw model (URDF with the <jawsim> extension, docs/model-format.md), runs every\n"
+    "check of the loader and prints a summary of the model in SI units: bodies, muscles with\n"
+    "their lengths at the initial pose, ligaments with their initial slack, contacts, markers\n"
+    "and groups. Warnings (unknown extension elements or attributes) go to stderr.\n"
+    "\n"
+    "  --strict   treat unknown extension elements and attributes as errors\n"
+    "\n"
+    "Exit codes: 0 the model is valid, 1 it is not (the reason on stderr), 2 usage error.\n";
 
 /// Command-line options of one subcommand: positional arguments and --name value pairs.
 struct ParsedArgs {
@@ -264,6 +277,33 @@ int runRun(const std::vector<std::string>& args, std::ostream& out) {
   return result.completed ? kExitOk : kExitRuntimeFailure;
 }
 
+int runValidate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const ParsedArgs parsed = parseArgs(args, "validate", {}, {"--strict"});
+  if (parsed.help) {
+    out << kValidateUsage;
+    return kExitOk;
+  }
+  if (parsed.positional.size() != 1) throw UsageError("give exactly one MODEL.urdf", "validate");
+  model::LoadOptions options;
+  options.strict = parsed.flag("--strict");
+  model::LoadReport report;
+  const std::filesystem::path model_path = parsed.positional.front();
+  std::shared_ptr<const model::JawModel> loaded;
+  try {
+    loaded = model::loadJawModel(model_path, options, &report);
+  } catch (const fem::InputError& error) {
+    // The answer to "is this model valid?" is no: exit 1, not the usage/input code 2.
+    for (const std::string& warning : report.warnings) err << "jawsim: warning: " << warning << "\n";
+    err << "jawsim: error: " << error.what() << "\n";
+    return kExitRuntimeFailure;
+  }
+  for (const std::string& warning : report.warnings) err << "jawsim: warning: " << warning << "\n";
+  out << model::formatModelSummary(*loaded);
+  out << "\nvalid: " << model_path.string() << " (" << report.warnings.size() << " warning"
+      << (report.warnings.size() == 1 ? "" : "s") << ")\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 std::string usageText() {
@@ -279,11 +319,12 @@ std::string usageText() {
          "                                          run a forward-dynamics jaw experiment\n"
          "  mesh SURFACE -o OUT [--max-volume V] [--min-ratio Q] [--scale S]\n"
          "                                          tet-mesh a closed surface with tetgen\n"
+         "  validate MODEL.urdf [--strict]          check a jaw model and print its summary\n"
          "  version                                 print the version\n"
          "  help                                    print this help\n"
          "\n"
-         "'jawsim COMMAND --help' describes a command. Exit codes: 0 ok, 1 runtime failure,\n"
-         "2 input or usage error. See docs/cli.md.\n";
+         "'jawsim COMMAND --help' describes a command. Exit codes: 0 ok, 1 runtime failure\n"
+         "(validate: an invalid model), 2 input or usage error. See docs/cli.md.\n";
 }
 
 int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -306,6 +347,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (command == "mesh") return runMesh(rest, out);
     if (command == "fem") return runFem(rest, out);
     if (command == "run") return runRun(rest, out);
+    if (command == "validate") return runValidate(rest, out, err);
     err << prefix << "unknown command '" << command << "'. Run 'jawsim --help' for the commands.\n";
     return kExitInputError;
   } catch (const UsageError& error) {

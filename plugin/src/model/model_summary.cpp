@@ -1,0 +1,168 @@
+#include "jawsim/plugin/model/model_summary.h"
+
+#include <algorithm>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+namespace jawsim::plugin::model {
+namespace {
+
+std::string num(double value, int precision = 6) {
+  std::ostringstream os;
+  os.precision(precision);
+  os << value;
+  return os.str();
+}
+
+std::string vec(const Eigen::Vector3d& v, int precision = 6) {
+  return num(v.x(), precision) + " " + num(v.y(), precision) + " " + num(v.z(), precision);
+}
+
+/// A left-aligned text table with a header row; columns as wide as their widest cell.
+class TextTable {
+ public:
+  explicit TextTable(std::vector<std::string> header) : rows_{std::move(header)} {}
+  void add(std::vector<std::string> row) { rows_.push_back(std::move(row)); }
+  void print(std::ostream& out) const {
+    std::vector<std::size_t> width(rows_.front().size(), 0);
+    for (const auto& row : rows_) {
+      for (std::size_t c = 0; c < row.size(); ++c) width[c] = std::max(width[c], row[c].size());
+    }
+    for (const auto& row : rows_) {
+      std::string line = " ";
+      for (std::size_t c = 0; c < row.size(); ++c) {
+        line += " " + row[c];
+        if (c + 1 < row.size()) line += std::string(width[c] - row[c].size() + 1, ' ');
+      }
+      out << line << "\n";
+    }
+  }
+
+ private:
+  std::vector<std::vector<std::string>> rows_;
+};
+
+const char* jointName(JointType joint) {
+  switch (joint) {
+    case JointType::kRoot: return "root";
+    case JointType::kFloating: return "floating";
+    case JointType::kFixed: return "fixed";
+  }
+  return "?";
+}
+
+std::string bodyName(const JawModel& model, int body) {
+  return body >= 0 && body < static_cast<int>(model.bodies.size()) ? model.bodies[body].name : "-";
+}
+
+std::string markerName(const JawModel& model, int marker) {
+  return marker >= 0 && marker < static_cast<int>(model.markers.size()) ? model.markers[marker].name : "-";
+}
+
+}  // namespace
+
+std::string formatModelSummary(const JawModel& model) {
+  std::ostringstream out;
+  out << "model '" << model.name << "' (" << model.source_file.string() << ")\n";
+  out << "gravity [m/s^2]: " << vec(model.gravity_G_m_per_s2) << "\n";
+  out << "mandible: " << bodyName(model, model.mandible) << "\n";
+  out << "inter-incisal markers: upper " << markerName(model, model.upper_incisor_marker) << ", lower "
+      << markerName(model, model.lower_incisor_marker) << "; condyle markers: left "
+      << markerName(model, model.condyle_marker_left) << ", right " << markerName(model, model.condyle_marker_right)
+      << "\n";
+
+  out << "\nbodies: " << model.bodies.size() << "\n";
+  if (!model.bodies.empty()) {
+    TextTable table({"name", "joint", "parent", "mass [kg]", "COM in body [m]", "principal inertia [kg m^2]",
+                     "damping [N s/m, N m s/rad]"});
+    for (const Body& b : model.bodies) {
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(b.inertia_com_B_kgm2, Eigen::EigenvaluesOnly);
+      table.add({b.name, jointName(b.joint), bodyName(model, b.parent), num(b.mass_kg), vec(b.p_B_com_m),
+                 vec(solver.eigenvalues()),
+                 num(b.linear_damping_Ns_per_m) + ", " + num(b.angular_damping_Nms_per_rad)});
+    }
+    table.print(out);
+  }
+
+  out << "\nmuscles: " << model.muscles.size() << "\n";
+  if (!model.muscles.empty()) {
+    TextTable table({"name", "law", "Fmax [N]", "initial length [m]", "lopt [m]", "tendon ratio", "lmax [m]",
+                     "origin", "insertion"});
+    for (const Muscle& m : model.muscles) {
+      const double length_m =
+          (calcInitialPointInWorld(model, m.insertion) - calcInitialPointInWorld(model, m.origin)).norm();
+      const bool peck = m.law == MuscleLaw::kPeck;
+      table.add({m.name, peck ? "peck" : "thelen", num(m.max_force_N), num(length_m), num(m.optimal_length_m),
+                 num(m.tendon_ratio), peck ? num(m.peck.max_length_m) : "-", bodyName(model, m.origin.body),
+                 bodyName(model, m.insertion.body)});
+    }
+    table.print(out);
+  }
+
+  out << "\nmuscle groups: " << model.muscle_groups.size() << "\n";
+  for (const MuscleGroup& g : model.muscle_groups) {
+    out << "  " << g.name << ":";
+    for (int m : g.muscles) out << " " << model.muscles[m].name;
+    out << "\n";
+  }
+
+  out << "\nligaments: " << model.ligaments.size() << "\n";
+  if (!model.ligaments.empty()) {
+    TextTable table({"name", "stiffness [N/m]", "rest length [m]", "initial length [m]", "initial slack [m]",
+                     "points", "wrap cylinder"});
+    for (const Ligament& l : model.ligaments) {
+      double length_m = 0;
+      for (std::size_t k = 1; k < l.points.size(); ++k) {
+        length_m += (calcInitialPointInWorld(model, l.points[k]) - calcInitialPointInWorld(model, l.points[k - 1]))
+                        .norm();
+      }
+      table.add({l.name, num(l.stiffness_N_per_m), num(l.rest_length_m), num(length_m), num(l.rest_length_m - length_m),
+                 std::to_string(l.points.size()),
+                 l.has_wrap_cylinder ? "r = " + num(l.wrap_cylinder.radius_m) + " m on " +
+                                           bodyName(model, l.wrap_cylinder.body)
+                                     : "-"});
+    }
+    table.print(out);
+  }
+
+  out << "\nTMJ contacts: " << model.tmj_contacts.size() << "\n";
+  if (!model.tmj_contacts.empty()) {
+    TextTable table({"name", "side", "condyle body", "condyle radius [m]", "surface body", "triangles",
+                     "stiffness [N/m^e]", "exponent e", "dissipation [s/m]"});
+    for (const TmjContact& t : model.tmj_contacts) {
+      table.add({t.name, t.side, bodyName(model, t.condyle_center.body), num(t.condyle_radius_m),
+                 bodyName(model, t.surface_body), std::to_string(t.surface_B_m.numTriangles()),
+                 num(t.law.stiffness), num(t.law.exponent), num(t.law.dissipation_s_per_m)});
+    }
+    table.print(out);
+  }
+
+  out << "\nbite planes: " << model.bite_planes.size() << "\n";
+  if (!model.bite_planes.empty()) {
+    TextTable table({"name", "point body", "plane body", "normal", "initial clearance [m]", "stiffness [N/m^e]",
+                     "exponent e"});
+    for (const BitePlane& b : model.bite_planes) {
+      Eigen::Matrix3d R_GP;
+      Eigen::Vector3d p_GP;
+      calcInitialBodyPose(model, b.plane_body, &R_GP, &p_GP);
+      const double clearance_m =
+          (R_GP * b.normal_B).dot(calcInitialPointInWorld(model, b.point) - (R_GP * b.p_B_plane_m + p_GP));
+      table.add({b.name, bodyName(model, b.point.body), bodyName(model, b.plane_body), vec(b.normal_B, 4),
+                 num(clearance_m), num(b.law.stiffness), num(b.law.exponent)});
+    }
+    table.print(out);
+  }
+
+  out << "\nmarkers: " << model.markers.size() << "\n";
+  if (!model.markers.empty()) {
+    TextTable table({"name", "body", "initial position in G [m]"});
+    for (const Marker& m : model.markers) {
+      table.add({m.name, bodyName(model, m.point.body), vec(calcInitialPointInWorld(model, m.point))});
+    }
+    table.print(out);
+  }
+  return out.str();
+}
+
+}  // namespace jawsim::plugin::model
