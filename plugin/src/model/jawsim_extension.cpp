@@ -8,6 +8,8 @@
 
 #include <tinyxml2.h>
 
+#include <Eigen/Geometry>
+
 #include "extension_element.h"
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/geometry/triangle_bvh.h"
@@ -374,7 +376,9 @@ class ExtensionReader {
     if (closest.triangle < 0) return;
     const Eigen::Matrix3Xd& v = tmj.surface_B_m.vertices;
     const Eigen::Vector3i t = tmj.surface_B_m.triangles.col(closest.triangle);
-    const Eigen::Vector3d normal = (v.col(t[1]) - v.col(t[0])).cross(v.col(t[2]) - v.col(t[0]));
+    const Eigen::Vector3d edge1 = v.col(t[1]) - v.col(t[0]);
+    const Eigen::Vector3d edge2 = v.col(t[2]) - v.col(t[0]);
+    const Eigen::Vector3d normal = edge1.cross(edge2);
     if (normal.dot(p_S_center - closest.point) < 0) {
       surface.context().report->warnings.push_back(
           surface.where() + ": the triangle nearest to the condyle centre (" + std::to_string(closest.triangle) +

@@ -215,14 +215,21 @@ Eigen::Matrix3d rotationOf(const urdf::Rotation& rotation) {
 
 Eigen::Vector3d vectorOf(const urdf::Vector3& v) { return Eigen::Vector3d(v.x, v.y, v.z); }
 
+std::string formatNumber(double value) {
+  std::ostringstream os;
+  os.precision(6);
+  os << value;
+  return os.str();
+}
+
 void checkInertia(const Body& body, const std::string& where) {
   if (!(body.mass_kg >= 0)) {
-    throw InputError(where, "the mass is " + std::to_string(body.mass_kg) + " kg; it must not be negative",
+    throw InputError(where, "the mass is " + formatNumber(body.mass_kg) + " kg; it must not be negative",
                      "give <mass value> in kg, >= 0");
   }
   const bool floating = body.joint == JointType::kFloating;
   if (floating && !(body.mass_kg > 0)) {
-    throw InputError(where, "a floating body needs a mass > 0 (it is " + std::to_string(body.mass_kg) + " kg)",
+    throw InputError(where, "a floating body needs a mass > 0 (it is " + formatNumber(body.mass_kg) + " kg)",
                      "give <inertial><mass value=\"...\"/> in kg (the mandible is about 0.2 kg)");
   }
   const Eigen::Matrix3d& I = body.inertia_com_B_kgm2;
