@@ -184,6 +184,17 @@ TEST(ModelChecks, JointTreeProblems) {
   expectContains(loadError(orphan), {"more than one root link", "skull, loose", "Fix: make the skull the only root"});
   const std::string no_float = test::replaced(good, "type=\"floating\"", "type=\"fixed\"");
   expectContains(loadError(no_float), {"<robot name='handcrafted'>", "no link has a floating joint"});
+  // A free hyoid: floating on the mandible is fine, a second floating child of the root is not.
+  const std::string free_hyoid = test::replaced(
+      test::replaced(good, "type=\"fixed\"", "type=\"floating\""),
+      "<parent link=\"skull\"/>\n    <child link=\"hyoid\"/>", "<parent link=\"mandible\"/>\n    <child link=\"hyoid\"/>");
+  const auto free_model = loadJawModel(test::writeText("free_hyoid.urdf", free_hyoid), {});
+  EXPECT_EQ(free_model->mandible, 1);
+  EXPECT_EQ(free_model->bodies[2].joint, JointType::kFloating);
+  EXPECT_EQ(free_model->bodies[2].parent, 1);
+  const std::string two_floating = test::replaced(good, "type=\"fixed\"", "type=\"floating\"");
+  expectContains(loadError(two_floating), {"more than one link has a floating joint to the root: mandible, hyoid",
+                                           "floating joint to the mandible"});
   const std::string unknown_link = test::replaced(good, "<child link=\"hyoid\"/>", "<child link=\"tongue\"/>");
   expectContains(loadError(unknown_link), {"<joint name='hyoid_joint'>", "unknown link 'tongue'"});
   const std::string duplicate_link = test::replaced(good, "<link name=\"hyoid\">", "<link name=\"mandible\">");
