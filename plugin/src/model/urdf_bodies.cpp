@@ -348,23 +348,29 @@ void readUrdfBodies(const tinyxml2::XMLDocument& document, const std::filesystem
     model->bodies.push_back(std::move(body));
   }
 
-  std::vector<std::string> floating_children;
-  model->mandible = -1;
+  // The mandible is the root's floating child; when several bodies float (a free hyoid with
+  // its own muscles), it is the one named "mandible".
+  std::vector<int> floating_children;
   for (std::size_t b = 1; b < model->bodies.size(); ++b) {
     if (model->bodies[b].parent == 0 && model->bodies[b].joint == JointType::kFloating) {
-      floating_children.push_back(model->bodies[b].name);
-      model->mandible = static_cast<int>(b);
+      floating_children.push_back(static_cast<int>(b));
     }
   }
-  if (floating_children.size() != 1) {
+  model->mandible = floating_children.size() == 1 ? floating_children.front() : -1;
+  if (floating_children.size() > 1) {
+    for (int b : floating_children) {
+      if (model->bodies[b].name == "mandible") model->mandible = b;
+    }
+  }
+  if (model->mandible < 0) {
     std::string list;
-    for (const std::string& n : floating_children) list += (list.empty() ? "" : ", ") + n;
+    for (int b : floating_children) list += (list.empty() ? "" : ", ") + model->bodies[b].name;
     throw InputError(whereOf(file, *robot),
                      floating_children.empty()
                          ? "no link has a floating joint to the root link '" + model->bodies[0].name + "'"
-                         : "more than one link has a floating joint to the root: " + list,
-                     "give exactly one link (the mandible) a type=\"floating\" joint whose parent is the root; "
-                     "another free body (a free hyoid) takes a floating joint to the mandible");
+                         : "several links float on the root (" + list + ") and none is named 'mandible'",
+                     "give the mandible a type=\"floating\" joint whose parent is the root, and name "
+                     "its link 'mandible' when another body (a free hyoid) floats too");
   }
 }
 

@@ -184,7 +184,8 @@ TEST(ModelChecks, JointTreeProblems) {
   expectContains(loadError(orphan), {"more than one root link", "skull, loose", "Fix: make the skull the only root"});
   const std::string no_float = test::replaced(good, "type=\"floating\"", "type=\"fixed\"");
   expectContains(loadError(no_float), {"<robot name='handcrafted'>", "no link has a floating joint"});
-  // A free hyoid: floating on the mandible is fine, a second floating child of the root is not.
+  // A free hyoid: floating on the mandible or on the root (then the mandible is the link named
+  // "mandible"); several floating bodies none of which is named so are refused.
   const std::string free_hyoid = test::replaced(
       test::replaced(good, "type=\"fixed\"", "type=\"floating\""),
       "<parent link=\"skull\"/>\n    <child link=\"hyoid\"/>", "<parent link=\"mandible\"/>\n    <child link=\"hyoid\"/>");
@@ -193,8 +194,10 @@ TEST(ModelChecks, JointTreeProblems) {
   EXPECT_EQ(free_model->bodies[2].joint, JointType::kFloating);
   EXPECT_EQ(free_model->bodies[2].parent, 1);
   const std::string two_floating = test::replaced(good, "type=\"fixed\"", "type=\"floating\"");
-  expectContains(loadError(two_floating), {"more than one link has a floating joint to the root: mandible, hyoid",
-                                           "floating joint to the mandible"});
+  EXPECT_EQ(loadJawModel(test::writeText("two_floating.urdf", two_floating), {})->mandible, 1);
+  const std::string unnamed = test::replaced(test::replaced(two_floating, "link=\"mandible\"", "link=\"jaw\""),
+                                             "<link name=\"mandible\">", "<link name=\"jaw\">");
+  expectContains(loadError(unnamed), {"several links float on the root (jaw, hyoid)", "name its link 'mandible'"});
   const std::string unknown_link = test::replaced(good, "<child link=\"hyoid\"/>", "<child link=\"tongue\"/>");
   expectContains(loadError(unknown_link), {"<joint name='hyoid_joint'>", "unknown link 'tongue'"});
   const std::string duplicate_link = test::replaced(good, "<link name=\"hyoid\">", "<link name=\"mandible\">");
