@@ -80,12 +80,13 @@ TEST(MuscleActivations, StepResponsesAreExponentialWithTheirTimeConstants) {
   EXPECT_EQ(state.getNZ(), 3);
   SimTK::RungeKuttaMersonIntegrator integrator(sys.system);
   integrator.setAccuracy(1e-10);
-  integrator.initialize(state);
+  SimTK::TimeStepper stepper(sys.system, integrator);
+  stepper.initialize(state);
   const double rate_half = 0.5 / kTauAct + 0.5 / kTauDeact;
   int checked = 0;
   for (double t : {0.005, 0.015, 0.03, 0.05, 0.1, 0.2}) {
-    integrator.stepTo(t);
-    const SimTK::State& s = integrator.getState();
+    stepper.stepTo(t);
+    const SimTK::State& s = stepper.getState();
     ASSERT_NEAR(s.getTime(), t, 1e-12);
     EXPECT_NEAR(sys.activations.getActivation(s, 0), 1 - std::exp(-t / kTauAct), 1e-8) << t;
     EXPECT_NEAR(sys.activations.getActivation(s, 1), std::exp(-t / kTauDeact), 1e-8) << t;
@@ -97,11 +98,12 @@ TEST(MuscleActivations, StepResponsesAreExponentialWithTheirTimeConstants) {
   // After one time constant the rise has reached 1 − 1/e and the fall 1/e.
   SimTK::RungeKuttaMersonIntegrator again(sys.system);
   again.setAccuracy(1e-10);
-  again.initialize(state);
-  again.stepTo(kTauAct);
-  EXPECT_NEAR(sys.activations.getActivation(again.getState(), 0), 1 - 1 / M_E, 1e-8);
-  again.stepTo(kTauDeact);
-  EXPECT_NEAR(sys.activations.getActivation(again.getState(), 1), 1 / M_E, 1e-8);
+  SimTK::TimeStepper again_stepper(sys.system, again);
+  again_stepper.initialize(state);
+  again_stepper.stepTo(kTauAct);
+  EXPECT_NEAR(sys.activations.getActivation(again_stepper.getState(), 0), 1 - 1 / M_E, 1e-8);
+  again_stepper.stepTo(kTauDeact);
+  EXPECT_NEAR(sys.activations.getActivation(again_stepper.getState(), 1), 1 / M_E, 1e-8);
 }
 
 TEST(MuscleActivations, StatesAndRatesAreReadableAndSettable) {
@@ -148,12 +150,14 @@ TEST(MuscleActivations, FrozenActivationsStayConstant) {
   EXPECT_EQ(sys.activations.getActivationRate(state, 0), 0.0);
   SimTK::RungeKuttaMersonIntegrator integrator(sys.system);
   integrator.setAccuracy(1e-10);
-  integrator.initialize(state);
-  integrator.stepTo(0.2);
-  EXPECT_EQ(sys.activations.getActivation(integrator.getState(), 0), 0.3);
-  EXPECT_EQ(sys.activations.getActivation(integrator.getState(), 1), 0.8);
+  SimTK::TimeStepper stepper(sys.system, integrator);
+  stepper.initialize(state);
+  stepper.stepTo(0.2);
+  ASSERT_NEAR(stepper.getState().getTime(), 0.2, 1e-12);
+  EXPECT_EQ(sys.activations.getActivation(stepper.getState(), 0), 0.3);
+  EXPECT_EQ(sys.activations.getActivation(stepper.getState(), 1), 0.8);
   // Unfrozen, the same state moves again.
-  SimTK::State thawed = integrator.getState();
+  SimTK::State thawed = stepper.getState();
   sys.activations.setFrozen(thawed, false);
   sys.system.realize(thawed, SimTK::Stage::Acceleration);
   EXPECT_NEAR(sys.activations.getActivationRate(thawed, 0), 0.7 / kTauAct, 1e-12);

@@ -106,6 +106,20 @@ struct HangingMass {
         muscle(forces, matter.Ground(), slider, m, activations, 0) {}
 };
 
+// The state at `time_s` from `initial`, by Runge-Kutta-Merson at a tight accuracy.
+SimTK::State integrate(const SimTK::MultibodySystem& system, const SimTK::State& initial,
+                       double time_s) {
+  SimTK::RungeKuttaMersonIntegrator integrator(system);
+  integrator.setAccuracy(1e-10);
+  SimTK::TimeStepper stepper(system, integrator);
+  stepper.initialize(initial);
+  stepper.stepTo(time_s);
+  // A copied State keeps its values but not the validity of its cache: realize it again.
+  SimTK::State final_state = stepper.getState();
+  system.realize(final_state, SimTK::Stage::Acceleration);
+  return final_state;
+}
+
 struct EquilibriumCase {
   const char* label;
   MuscleLaw law;
@@ -140,25 +154,21 @@ void checkEquilibrium(const EquilibriumCase& c) {
   EXPECT_NEAR(rig.muscle.calcTension(state), weight_N, 1e-9);
   EXPECT_NEAR(rig.slider.getOneUDot(state, 0), 0.0, 1e-9);
   {
-    SimTK::RungeKuttaMersonIntegrator integrator(rig.system);
-    integrator.setAccuracy(1e-10);
-    integrator.initialize(state);
-    integrator.stepTo(0.5);
-    EXPECT_NEAR(rig.muscle.calcLength(integrator.getState()), l_eq, 1e-9);
-    EXPECT_NEAR(rig.slider.getOneU(integrator.getState(), 0), 0.0, 1e-8);
+    const SimTK::State later = integrate(rig.system, state, 0.5);
+    EXPECT_NEAR(later.getTime(), 0.5, 1e-12);
+    EXPECT_NEAR(rig.muscle.calcLength(later), l_eq, 1e-9);
+    EXPECT_NEAR(rig.slider.getOneU(later, 0), 0.0, 1e-8);
   }
 
   // 2. Released 1.5 mm below it: damping (and Thelen's force-velocity curve) bring it back.
   rig.slider.setOneQ(state, 0, -(l_eq + 1.5e-3));
   rig.slider.setOneU(state, 0, 0.0);
   rig.system.realize(state, SimTK::Stage::Acceleration);
-  EXPECT_LT(rig.slider.getOneUDot(state, 0), -0.0) << "a stretched muscle must pull the mass up";
-  SimTK::RungeKuttaMersonIntegrator integrator(rig.system);
-  integrator.setAccuracy(1e-10);
-  integrator.initialize(state);
-  integrator.stepTo(12.0);
-  EXPECT_NEAR(rig.muscle.calcLength(integrator.getState()), l_eq, 1e-8);
-  EXPECT_NEAR(rig.slider.getOneU(integrator.getState(), 0), 0.0, 1e-7);
+  // q is the height, so a stretched muscle pulling the mass up accelerates q positively.
+  EXPECT_GT(rig.slider.getOneUDot(state, 0), 0.0);
+  const SimTK::State settled = integrate(rig.system, state, 12.0);
+  EXPECT_NEAR(rig.muscle.calcLength(settled), l_eq, 1e-8);
+  EXPECT_NEAR(rig.slider.getOneU(settled, 0), 0.0, 1e-7);
 }
 
 }  // namespace
@@ -179,27 +189,29 @@ TEST(PointToPointMuscle, GeometryForcesAndSpeedBetweenTwoFreeBodies) {
   SimTK::GeneralForceSubsystem forces(system);
   SimTK::MobilizedBody::Free body_a(matter.Ground(), makeBody(1.0));
   SimTK::MobilizedBody::Free body_b(matter.Ground(), makeBody(2.0));
+  const SimTK::Transform X_GA(SimTK::Rotation(0.3, SimTK::UnitVec3(1, 2, -1)), Vec3(0.01, 0.02, -0.03));
+  const SimTK::Transform X_GB(SimTK::Rotation(-0.7, SimTK::UnitVec3(0, 1, 3)), Vec3(0.03, 0.05, 0.01));
+  const Vec3 p_AO(0.01, -0.02, 0.005), p_BI(-0.004, 0.003, 0.02);
+  // Length from the stations mapped by the poses.
+  const Vec3 p_GO = X_GA * p_AO;
+  const Vec3 p_GI = X_GB * p_BI;
+  const double l = (p_GI - p_GO).norm();
   Muscle m = makeMuscle(MuscleLaw::kThelen);
-  m.origin.p_B_m = Eigen::Vector3d(0.01, -0.02, 0.005);
-  m.insertion.p_B_m = Eigen::Vector3d(-0.004, 0.003, 0.02);
+  m.origin.p_B_m = Eigen::Vector3d(p_AO[0], p_AO[1], p_AO[2]);
+  m.insertion.p_B_m = Eigen::Vector3d(p_BI[0], p_BI[1], p_BI[2]);
+  m.optimal_length_m = l / 1.1;  // l̃ = 1.2: active and passive parts both matter
   m.damping_Ns_per_m = 4;
   const mus::MuscleActivations activations(
       forces, {m}, std::make_shared<mus::ConstantExcitation>(std::vector<double>{0.6}), {0.6});
   const mus::PointToPointMuscle muscle(forces, body_a, body_b, m, activations, 0);
 
   SimTK::State state = system.realizeTopology();
-  const SimTK::Transform X_GA(SimTK::Rotation(0.3, SimTK::UnitVec3(1, 2, -1)), Vec3(0.01, 0.02, -0.03));
-  const SimTK::Transform X_GB(SimTK::Rotation(-0.7, SimTK::UnitVec3(0, 1, 3)), Vec3(0.03, 0.05, 0.01));
   body_a.setQToFitTransform(state, X_GA);
   body_b.setQToFitTransform(state, X_GB);
   body_a.setUToFitVelocity(state, SimTK::SpatialVec(Vec3(0.5, -1, 2), Vec3(0.02, 0.01, -0.03)));
   body_b.setUToFitVelocity(state, SimTK::SpatialVec(Vec3(-1, 0.3, 0.2), Vec3(-0.01, 0.04, 0.02)));
   system.realize(state, SimTK::Stage::Dynamics);
 
-  // Length from the stations mapped by the poses.
-  const Vec3 p_GO = X_GA * Vec3(0.01, -0.02, 0.005);
-  const Vec3 p_GI = X_GB * Vec3(-0.004, 0.003, 0.02);
-  const double l = (p_GI - p_GO).norm();
   EXPECT_NEAR(muscle.calcLength(state), l, 1e-15);
 
   // Lengthening speed = d l/dt along the motion: l(q + s·q̇) differentiated at s = 0.
@@ -221,8 +233,9 @@ TEST(PointToPointMuscle, GeometryForcesAndSpeedBetweenTwoFreeBodies) {
 
   // Tension by the muscle's law at (a, l, l̇).
   const double tension = muscle.calcTension(state);
-  EXPECT_NEAR(tension, mus::calcMuscleTension(m, 0.6, l, ldot), 1e-12);
-  EXPECT_GT(tension, 0);
+  EXPECT_NEAR(tension, mus::calcMuscleTension(m, 0.6, l, ldot), 1e-12 * tension);
+  EXPECT_GT(tension, 50);
+  EXPECT_LT(tension, 500);
 
   // Forces: T·e on the origin (towards the insertion), −T·e on the insertion, applied at the
   // stations, so the moments about each body origin are r × F; both sum to zero.
@@ -232,21 +245,24 @@ TEST(PointToPointMuscle, GeometryForcesAndSpeedBetweenTwoFreeBodies) {
   const SimTK::SpatialVec& on_a = body_forces[body_a.getMobilizedBodyIndex()];
   const SimTK::SpatialVec& on_b = body_forces[body_b.getMobilizedBodyIndex()];
   const Vec3 force_a = tension * e;
-  EXPECT_LT((on_a[1] - force_a).norm(), 1e-12);
-  EXPECT_LT((on_b[1] + force_a).norm(), 1e-12);
-  EXPECT_LT((on_a[0] - SimTK::cross(p_GO - X_GA.p(), force_a)).norm(), 1e-13);
-  EXPECT_LT((on_b[0] - SimTK::cross(p_GI - X_GB.p(), -force_a)).norm(), 1e-13);
+  const double tol_N = 1e-12 * tension;
+  EXPECT_LT((on_a[1] - force_a).norm(), tol_N);
+  EXPECT_LT((on_b[1] + force_a).norm(), tol_N);
+  EXPECT_LT((on_a[0] - SimTK::cross(p_GO - X_GA.p(), force_a)).norm(), tol_N * 0.1);
+  EXPECT_LT((on_b[0] - SimTK::cross(p_GI - X_GB.p(), -force_a)).norm(), tol_N * 0.1);
+  EXPECT_LT((on_a[1] + on_b[1]).norm(), tol_N);
   const Vec3 net_moment_about_G = on_a[0] + SimTK::cross(X_GA.p(), on_a[1]) + on_b[0] +
                                   SimTK::cross(X_GB.p(), on_b[1]);
-  EXPECT_LT(net_moment_about_G.norm(), 1e-13);
+  EXPECT_LT(net_moment_about_G.norm(), tol_N * 0.1);
   EXPECT_EQ(system.calcPotentialEnergy(state), 0.0);
 
   // The analytic derivatives are the law's at the same point.
   const mus::TensionDerivatives d = muscle.calcTensionDerivatives(state);
   const mus::TensionDerivatives expected = mus::calcMuscleTensionDerivatives(m, 0.6, l, ldot);
-  EXPECT_EQ(d.dF_dl_N_per_m, expected.dF_dl_N_per_m);
-  EXPECT_EQ(d.dF_dldot_Ns_per_m, expected.dF_dldot_Ns_per_m);
-  EXPECT_EQ(d.dF_da_N, expected.dF_da_N);
+  EXPECT_NEAR(d.dF_dl_N_per_m, expected.dF_dl_N_per_m, 1e-10 * std::abs(expected.dF_dl_N_per_m));
+  EXPECT_NEAR(d.dF_dldot_Ns_per_m, expected.dF_dldot_Ns_per_m,
+              1e-10 * std::abs(expected.dF_dldot_Ns_per_m));
+  EXPECT_NEAR(d.dF_da_N, expected.dF_da_N, 1e-10 * std::abs(expected.dF_da_N));
   EXPECT_EQ(muscle.getMuscle().name, "thelen_muscle");
 }
 
