@@ -30,9 +30,15 @@ include(JawsimSimbody)
 find_program(JAWSIM_TETGEN_EXECUTABLE tetgen
              DOC "TetGen program, run as a separate process (AGPL-3: never linked)")
 
+# The shared anatomical data (../shared beside the repository): the converters read it at
+# build time (models/), the tests read it and skip when it is absent.
+set(JAWSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
+    "Shared anatomical data (model conversion and tests are skipped when it is absent)")
+
 add_subdirectory(fem_disk)
 if(JAWSIM_BUILD_PLUGIN)
   add_subdirectory(plugin)
+  add_subdirectory(models)
 endif()
 
 if(JAWSIM_BUILD_TESTS)

@@ -1,8 +1,7 @@
 # jawsim_add_test(NAME name SOURCES a.cpp... LIBS lib... [LABELS l...])
 # One GoogleTest executable per test source; each TEST becomes its own ctest case.
 include(GoogleTest)
-set(JAWSIM_SHARED_DIR "${PROJECT_SOURCE_DIR}/../shared" CACHE PATH
-    "Shared anatomical data (tests skip when it is absent)")
+# JAWSIM_SHARED_DIR is defined in the top-level CMakeLists.txt (the model converters use it too).
 function(jawsim_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
@@ -11,6 +10,7 @@ function(jawsim_add_test)
   target_compile_definitions(${T_NAME} PRIVATE
     JAWSIM_SHARED_DIR="${JAWSIM_SHARED_DIR}"
     JAWSIM_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    JAWSIM_BINARY_DIR="${PROJECT_BINARY_DIR}"
     JAWSIM_TETGEN_EXECUTABLE="${JAWSIM_TETGEN_EXECUTABLE}")
   # ctest -j2 runs two tests at once on two cores: one OpenMP thread each, unless a test asks
   # for threads explicitly (the determinism test does), so no test spins against another.

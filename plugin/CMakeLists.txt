@@ -16,6 +16,9 @@ target_link_libraries(plugin PUBLIC jawsim::fem_disk tinyxml2::tinyxml2 jawsim_s
                              PRIVATE urdfdom::urdfdom_model
                              PRIVATE $<BUILD_INTERFACE:jawsim_warnings>)
 target_compile_definitions(plugin PRIVATE JAWSIM_VERSION="${PROJECT_VERSION}")
+# `jawsim convert` defaults to the build's shared data folder (only the CLI source needs it).
+set_source_files_properties(src/cli/cli.cpp PROPERTIES
+  COMPILE_DEFINITIONS "JAWSIM_DEFAULT_SHARED_DIR=\"${JAWSIM_SHARED_DIR}\"")
 
 file(GLOB JAWSIM_CLI_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp")
 add_executable(jawsim ${JAWSIM_CLI_SOURCES})

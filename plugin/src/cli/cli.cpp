@@ -11,9 +11,11 @@
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/io/mesh_files.h"
 #include "jawsim/fem_disk/mesh/mesh_checks.h"
+#include "jawsim/fem_disk/mesh/mass_properties.h"
 #include "jawsim/fem_disk/mesh/mesh_transform.h"
 #include "jawsim/fem_disk/mesh/tetgen_mesher.h"
 #include "jawsim/fem_disk/post/mesh_quality.h"
+#include "jawsim/plugin/convert/fem_jaw_converter.h"
 #include "jawsim/plugin/fem_problem/feb_reader.h"
 #include "jawsim/plugin/fem_problem/problem_runner.h"
 #include "jawsim/plugin/fem_problem/problem_xml_reader.h"
@@ -57,6 +59,27 @@ const char* kFemUsage =
     "  --out DIR   output folder (default: results/<problem name>)\n"
     "  --quiet     print only the final summary\n"
     "  --threads N assembly threads (default: the OpenMP default; results do not depend on it)\n";
+
+const char* kConvertUsage =
+    "usage: jawsim convert fem-jaw [--data DIR] [--out DIR]\n"
+    "\n"
+    "Converts a data set into a jawsim jaw model (URDF with the <jawsim> extension and its\n"
+    "meshes). Data sets:\n"
+    "  fem-jaw   the ArtiSynth FEM jaw of Sagl et al. (2019), anatomy/fem_jaw: writes\n"
+    "            DIR/fem_jaw.urdf and DIR/meshes/*.obj (docs/fem-jaw-conversion.md)\n"
+    "\n"
+    "  --data DIR  the data set folder, holding model.yaml (default: the build's\n"
+    "              JAWSIM_SHARED_DIR/anatomy/fem_jaw, see 'jawsim convert --help')\n"
+    "  --out DIR   the output folder, created if absent (default: fem_jaw)\n";
+
+/// The data set folder compiled in (the build's JAWSIM_SHARED_DIR), empty when none was given.
+std::string defaultFemJawDataDir() {
+#ifdef JAWSIM_DEFAULT_SHARED_DIR
+  return std::string(JAWSIM_DEFAULT_SHARED_DIR) + "/anatomy/fem_jaw";
+#else
+  return "";
+#endif
+}
 
 /// Command-line options of one subcommand: positional arguments and --name value pairs.
 struct ParsedArgs {
@@ -228,6 +251,36 @@ int runFem(const std::vector<std::string>& args, std::ostream& out) {
   return kExitOk;
 }
 
+int runConvert(const std::vector<std::string>& args, std::ostream& out) {
+  const ParsedArgs parsed = parseArgs(args, "convert", {"--data", "--out"}, {});
+  if (parsed.help) {
+    out << kConvertUsage;
+    const std::string data = defaultFemJawDataDir();
+    out << "\ndefault --data for fem-jaw: " << (data.empty() ? std::string("none (give --data)") : data) << "\n";
+    return kExitOk;
+  }
+  if (parsed.positional.size() != 1) throw UsageError("give the data set to convert: fem-jaw", "convert");
+  if (parsed.positional.front() != "fem-jaw") {
+    throw UsageError("unknown data set '" + parsed.positional.front() + "' (known: fem-jaw)", "convert");
+  }
+  const std::string data = parsed.option("--data").value_or(defaultFemJawDataDir());
+  if (data.empty()) throw UsageError("give the data set folder with --data DIR", "convert");
+  const std::filesystem::path out_dir = parsed.option("--out").value_or("fem_jaw");
+  const convert::FemJawConversionReport report = convert::convertFemJaw(data, out_dir);
+  const Eigen::Vector3d moments = fem::calcPrincipalMoments(report.mandible.total.inertia_about_com);
+  out << "wrote " << report.urdf_path.string() << " and " << report.mesh_paths.size() << " meshes\n"
+      << "muscles: " << report.num_muscles << ", groups: " << report.num_muscle_groups
+      << ", markers: " << report.num_markers << ", ligaments: " << report.num_ligaments
+      << ", TMJ contacts: " << report.num_tmj_contacts << ", bite planes: " << report.num_bite_planes << "\n"
+      << "mandible (estimate): mass " << fixed(report.mandible.total.mass, 6) << " kg, centre of mass ("
+      << fixed(report.p_mandible_com_m.x() * 1e3, 5) << ", " << fixed(report.p_mandible_com_m.y() * 1e3, 5) << ", "
+      << fixed(report.p_mandible_com_m.z() * 1e3, 5) << ") mm in the mandible frame, principal moments "
+      << fixed(moments(0), 5) << ", " << fixed(moments(1), 5) << ", " << fixed(moments(2), 5) << " kg mm^2\n"
+      << "condyle radius (centre to articular surface): left " << fixed(report.condyle_radius_left_mm, 5)
+      << " mm, right " << fixed(report.condyle_radius_right_mm, 5) << " mm\n";
+  return kExitOk;
+}
+
 }  // namespace
 
 std::string usageText() {
@@ -237,6 +290,8 @@ std::string usageText() {
          "usage: jawsim COMMAND [ARGS...]\n"
          "\n"
          "commands:\n"
+         "  convert fem-jaw [--data DIR] [--out DIR]\n"
+         "                                          convert the fem_jaw data set into a jaw model\n"
          "  fem PROBLEM.(xml|feb) [--out DIR] [--quiet] [--threads N]\n"
          "                                          run a standalone FE problem (jawsim or FEBio)\n"
          "  mesh SURFACE -o OUT [--max-volume V] [--min-ratio Q] [--scale S]\n"
@@ -267,6 +322,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     }
     if (command == "mesh") return runMesh(rest, out);
     if (command == "fem") return runFem(rest, out);
+    if (command == "convert") return runConvert(rest, out);
     err << prefix << "unknown command '" << command << "'. Run 'jawsim --help' for the commands.\n";
     return kExitInputError;
   } catch (const UsageError& error) {

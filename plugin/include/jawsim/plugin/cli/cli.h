@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The `jawsim` command line (docs/cli.md): subcommands `mesh`, `fem`, `version`, `help`.
+/// The `jawsim` command line (docs/cli.md): subcommands `convert`, `mesh`, `fem`, `version`, `help`.
 /// Lives in the library so that tests can run it in-process; plugin/cli/main.cpp only calls
 /// runCli. Exit codes: 0 success, 1 runtime failure (a run that did not converge, an I/O
 /// failure), 2 input or usage error. Errors go to `err` as one line starting "jawsim: error: ".

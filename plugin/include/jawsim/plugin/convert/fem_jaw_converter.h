@@ -1,0 +1,65 @@
+#pragma once
+/// @file
+/// Converts the ArtiSynth-lineage data set `anatomy/fem_jaw` (Sagl et al. 2019; data of
+/// amir-abdi/artisynth-rl, MIT) into a jawsim jaw model: a URDF file with the `<jawsim>`
+/// extension (docs/model-format.md) and its meshes. What is converted, from which keys of
+/// `model.yaml`, and how the missing data are filled in: docs/fem-jaw-conversion.md.
+///
+/// Frames: the world frame G is the data's world frame after the load-time transforms
+/// (+x subject left, +y posterior, +z superior), which is the skull frame. The mandible frame
+/// is the lineage's jaw frame (origin at the jaw mesh's vertex centroid, axes of G); the hyoid
+/// frame is the lineage's hyoid frame, already including the (0, 7, −7) mm shift.
+/// Units: the extension is written in mm (`length_unit="mm"`), URDF joint origins and inertia
+/// in SI (m, kg, kg·m²) as URDF requires.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "jawsim/plugin/convert/mandible_inertia.h"
+
+namespace jawsim::plugin::convert {
+
+/// Fixed choices of the conversion that the data do not give (documented in
+/// docs/fem-jaw-conversion.md).
+struct FemJawConversionOptions {
+  MandibleInertiaAssumptions inertia;  ///< the mandible COM/inertia estimate
+  /// Rigid TMJ and bite-plane penalty law: f = k δ^e (1 + 1.5 c δ̇).
+  double contact_stiffness_N_per_m = 2e6;
+  double contact_exponent = 1.0;
+  double contact_dissipation_s_per_m = 2.0;
+};
+
+/// What a conversion produced (for the command line's summary and for tests).
+struct FemJawConversionReport {
+  std::filesystem::path urdf_path;            ///< out_dir/fem_jaw.urdf
+  std::vector<std::filesystem::path> mesh_paths;  ///< every mesh written (under out_dir/meshes)
+  int num_muscles = 0;
+  int num_muscle_groups = 0;
+  int num_markers = 0;
+  int num_ligaments = 0;
+  int num_bite_planes = 0;
+  int num_tmj_contacts = 0;
+  MandibleInertiaEstimate mandible;           ///< world frame, kg, mm, kg·mm²
+  Eigen::Vector3d p_mandible_com_m = Eigen::Vector3d::Zero();  ///< COM in the mandible frame [m]
+  double condyle_radius_left_mm = 0;          ///< centre to articular surface at the initial pose
+  double condyle_radius_right_mm = 0;
+};
+
+/// Reads `data_dir/model.yaml` and the data set's meshes and writes `out_dir/fem_jaw.urdf` and
+/// `out_dir/meshes/*.obj` (in mm, already in the frame of the body that carries them). Every
+/// input is read and checked before anything is written; every output file is first written
+/// completely under a temporary name, and the URDF is renamed into place last, so a failure
+/// never leaves a partial model: `fem_jaw.urdf` is either absent, the previous one, or the new
+/// complete one. `out_dir` (and `meshes/`) are created if absent.
+/// @throws InputError naming the file (and line, key) for a missing or malformed input: a
+///         missing data file, a model.yaml key of the wrong type, inconsistent frames (the hyoid or
+///         cartilage centroids of the rotated meshes not matching model.yaml, a bite plane not on its
+///         tooth point), a cartilage shell whose articular face cannot be found; or naming the
+///         output file when it cannot be written.
+FemJawConversionReport convertFemJaw(const std::filesystem::path& data_dir, const std::filesystem::path& out_dir,
+                                     const FemJawConversionOptions& options = {});
+
+}  // namespace jawsim::plugin::convert
