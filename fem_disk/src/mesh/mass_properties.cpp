@@ -4,6 +4,8 @@
 #include <sstream>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <Eigen/LU>
 
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/mesh/mesh_checks.h"

@@ -9,6 +9,9 @@
 #include <set>
 #include <sstream>
 
+#include <Eigen/Geometry>
+#include <Eigen/LU>
+
 #include "jawsim/fem_disk/contact/cartilage_layer.h"
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/io/atomic_file.h"
@@ -132,7 +135,26 @@ fem::TriMesh translated(fem::TriMesh mesh, const Vector3d& offset) {
   return mesh;
 }
 
+Matrix3d readAmiraRotation(const YamlNode& yaml) {
+  const YamlNode& rotation_node = yaml.at("load_transforms").at("amira_rotation").at("matrix_row_major");
+  const Matrix3d R = rotation_node.asMatrix3();
+  if ((R.transpose() * R - Matrix3d::Identity()).norm() > 1e-6 || R.determinant() <= 0) {
+    throw InputError(rotation_node.where(), "the matrix is not a proper rotation", "give an orthonormal matrix, det +1");
+  }
+  return R;
+}
+
 }  // namespace
+
+MandibleGeometry readFemJawMandibleGeometry(const fs::path& data_dir) {
+  const Matrix3d R = readAmiraRotation(readYamlFile(data_dir / "model.yaml"));
+  MandibleGeometry geometry;
+  geometry.anterior_body_mm = readWorldMesh(data_dir, "mandible_with_cartilage_teeth.obj", R, Vector3d::Zero());
+  geometry.condyle_left_mm = vertexCentroid(readWorldMesh(data_dir, "cartilage_mandible_left.obj", R, Vector3d::Zero()));
+  geometry.condyle_right_mm =
+      vertexCentroid(readWorldMesh(data_dir, "cartilage_mandible_right.obj", R, Vector3d::Zero()));
+  return geometry;
+}
 
 FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& out_dir,
                                      const FemJawConversionOptions& options) {
@@ -142,11 +164,7 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
 
   // --- frames and load transforms ---------------------------------------------------------
   const YamlNode& transforms = yaml.at("load_transforms");
-  const YamlNode& rotation_node = transforms.at("amira_rotation").at("matrix_row_major");
-  const Matrix3d R = rotation_node.asMatrix3();
-  if ((R.transpose() * R - Matrix3d::Identity()).norm() > 1e-6 || R.determinant() <= 0) {
-    throw InputError(rotation_node.where(), "the matrix is not a proper rotation", "give an orthonormal matrix, det +1");
-  }
+  const Matrix3d R = readAmiraRotation(yaml);
   const Vector3d hyoid_shift = transforms.at("hyoid_translation").at("vector").asVector3();
   const YamlNode& origins = transforms.at("translate_frame").at("frame_origins_world");
   const Vector3d jaw_origin = origins.at("jaw").at("origin").asVector3();
@@ -435,7 +453,7 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
               source_info.at("repository").asString() + ", folder " + source_info.at("folder").asString() +
               ", commit " + source_info.at("commit").asString() + ".\n  License of the data: " +
               source_info.at("license").asString() +
-              " (MIT license; the full text is the data set's LICENSE file).\n"
+              "; the full text is the data set's LICENSE file.\n"
               "  Model: B. Sagl, M. Schmid-Schwap, E. Piehslinger, M. Kundi, I. Stavness (2019), A Dynamic Jaw\n"
               "  Model With a Finite-Element Temporomandibular Joint, Front. Physiol. 10:1156; after\n"
               "  A. G. Hannam, I. Stavness, J. E. Lloyd, S. Fels (2008), A dynamic model of jaw and hyoid\n"

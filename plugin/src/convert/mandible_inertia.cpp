@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "jawsim/fem_disk/core/error.h"
 
 namespace jawsim::plugin::convert {

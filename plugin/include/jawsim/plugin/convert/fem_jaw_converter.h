@@ -48,6 +48,11 @@ struct FemJawConversionReport {
   double condyle_radius_right_mm = 0;
 };
 
+/// The geometry of the mandible inertia estimate from the data set: the anterior body mesh and
+/// the condylar cartilages' vertex centroids, rotated into the world frame with model.yaml's
+/// amira rotation (mm). Throws InputError naming a missing or malformed file.
+MandibleGeometry readFemJawMandibleGeometry(const std::filesystem::path& data_dir);
+
 /// Reads `data_dir/model.yaml` and the data set's meshes and writes `out_dir/fem_jaw.urdf` and
 /// `out_dir/meshes/*.obj` (in mm, already in the frame of the body that carries them). Every
 /// input is read and checked before anything is written; every output file is first written
