@@ -16,11 +16,10 @@
 /// an assumption (1 = uniform, as ArtiSynth's setInertiaFromMass), and the whole is scaled to
 /// the total mass. The mass properties of each part come from calcSolidMassProperties.
 ///
-/// Default dimensions: an adult mandibular ramus is about 30 mm wide (minimum ramus breadth
-/// ≈ 30–33 mm in adult dry mandibles) and its cross-section is about 8–10 mm thick (cortical
-/// plates plus cancellous bone; thinner in the middle, thicker at the borders). These are
-/// assumptions of this estimate (typical anatomy), not measurements of the data set's subject;
-/// their influence is bounded by the sensitivity test (tests/plugin/convert).
+/// Default dimensions: an adult mandibular ramus is about 30 mm wide (its minimum breadth is
+/// commonly around 29–33 mm in adults) and 8–10 mm thick (cortical plates plus cancellous bone).
+/// These are assumptions of typical anatomy, not cited measurements nor measurements of the data
+/// set's subject; their influence is bounded by the sensitivity test (tests/plugin/convert).
 
 #include <Eigen/Core>
 
