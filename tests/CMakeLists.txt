@@ -3,11 +3,17 @@ jawsim_add_tests_in(fem_disk LIBS jawsim::fem_disk LABELS fem_disk)
 jawsim_add_tests_in(verification LIBS jawsim::fem_disk LABELS verification)
 if(JAWSIM_BUILD_PLUGIN)
   jawsim_add_tests_in(plugin LIBS jawsim::plugin LABELS plugin)
-  # Plugin tests may run the built `jawsim` executable (end-to-end CLI tests).
+  # End-to-end runs of the starter scenarios on the converted anatomical model.
+  jawsim_add_tests_in(scenarios LIBS jawsim::plugin LABELS scenarios)
+  # Plugin and scenario tests may run the built `jawsim` executable and read the model that the
+  # build converts from ../shared (when the data is there).
   get_property(_jawsim_test_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
   foreach(_target ${_jawsim_test_targets})
-    if(_target MATCHES "^plugin_")
+    if(_target MATCHES "^(plugin|scenarios)_")
       add_dependencies(${_target} jawsim)
+      if(TARGET fem_jaw_model)
+        add_dependencies(${_target} fem_jaw_model)
+      endif()
       target_compile_definitions(${_target} PRIVATE JAWSIM_EXECUTABLE="$<TARGET_FILE:jawsim>")
     endif()
   endforeach()

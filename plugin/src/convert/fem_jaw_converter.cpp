@@ -242,9 +242,17 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
   // sits on the skull where the lower incisor starts.
   addMarker("upper_incisor", "skull", lower_incisor_G, marker_data.at("jaw_points"));
   const YamlNode& fixed_markers = marker_data.at("jaw_fixed_markers");
-  const Vector3d condyle_G[2] = {fixed_markers.at("ltmj_world").asVector3(), fixed_markers.at("rtmj_world").asVector3()};
+  // The condyle centres: the lineage's ltmj point on the left. Its rtmj is ltmj mirrored about
+  // the jaw's x = 0, but the right condyle is not the left one's mirror image (its cartilage
+  // sits 2.9 mm more posterior and 2.2 mm lower), so the right centre keeps the left centre's
+  // offset from its condylar cartilage's centroid, mirrored: both spheres then sit alike in
+  // their condyles (docs/fem-jaw-conversion.md).
+  const Vector3d left_offset_G = fixed_markers.at("ltmj_world").asVector3() - geometry.condyle_left_mm;
+  const Vector3d condyle_G[2] = {
+      fixed_markers.at("ltmj_world").asVector3(),
+      geometry.condyle_right_mm + Vector3d(-left_offset_G.x(), left_offset_G.y(), left_offset_G.z())};
   addMarker("condyle_left", "mandible", condyle_G[0], fixed_markers.at("ltmj_world"));
-  addMarker("condyle_right", "mandible", condyle_G[1], fixed_markers.at("rtmj_world"));
+  addMarker("condyle_right", "mandible", condyle_G[1], fixed_markers.at("ltmj_world"));
   for (const YamlNode& ligament : yaml.at("ligaments").at("list").getItems()) {
     const YamlNode& bone_marker = ligament.at("bone_marker");
     addMarker(bone_marker.at("name").asString(), Frames::linkOf(bone_marker.at("bone")),

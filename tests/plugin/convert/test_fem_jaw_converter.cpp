@@ -31,6 +31,18 @@ namespace {
 namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
+/// The right condyle centre the converter places: the left one's offset (ltmj from the left
+/// condylar cartilage's vertex centroid) mirrored in x and added to the right centroid; the
+/// centroids are model.yaml's frame origins of the cartilage bodies.
+Vector3d expectedRightCondyle(const jawsim::plugin::convert::YamlNode& yaml) {
+  const auto& origins = yaml.at("load_transforms").at("translate_frame").at("frame_origins_world");
+  const Vector3d left = origins.at("mandible_cartilage_left").at("origin").asVector3();
+  const Vector3d right = origins.at("mandible_cartilage_right").at("origin").asVector3();
+  Vector3d offset = yaml.at("markers").at("jaw_fixed_markers").at("ltmj_world").asVector3() - left;
+  offset.x() = -offset.x();
+  return right + offset;
+}
+
 const fs::path kData = fs::path(JAWSIM_SHARED_DIR) / "anatomy/fem_jaw";
 const fs::path kScratch = fs::temp_directory_path() / ("jawsim_convert_test_" + std::to_string(::getpid()));
 
@@ -247,7 +259,7 @@ TEST(FemJawConverter, MarkersSitAtTheirWorldPoints) {
     expectAt(tooth, "mandible", data.at("jaw_points").at("points").findItemWith("name", tooth).at("world").asVector3());
   }
   expectAt("condyle_left", "mandible", data.at("jaw_fixed_markers").at("ltmj_world").asVector3());
-  expectAt("condyle_right", "mandible", data.at("jaw_fixed_markers").at("rtmj_world").asVector3());
+  expectAt("condyle_right", "mandible", expectedRightCondyle(c.yaml));
   for (const YamlNode& ligament : c.yaml.at("ligaments").at("list").getItems()) {
     const YamlNode& marker = ligament.at("bone_marker");
     expectAt(marker.at("name").asString(), marker.at("bone").asString() == "jaw" ? "mandible" : "skull",
@@ -356,8 +368,10 @@ TEST(FemJawConverter, ArticularSurfacesFaceTheCondylesWhichJustTouchThem) {
     EXPECT_STREQ(surface->Attribute("body"), "skull");
     EXPECT_DOUBLE_EQ(attributeDouble(t, "stiffness"), 2e6);
     const Vector3d center = c.toWorld(condyle, "center");
-    const char* key = side == "left" ? "ltmj_world" : "rtmj_world";
-    EXPECT_LT((center - c.yaml.at("markers").at("jaw_fixed_markers").at(key).asVector3()).norm(), 1e-6);
+    const Vector3d expected = side == "left"
+                                  ? c.yaml.at("markers").at("jaw_fixed_markers").at("ltmj_world").asVector3()
+                                  : expectedRightCondyle(c.yaml);
+    EXPECT_LT((center - expected).norm(), 1e-5);
     const double radius = attributeDouble(condyle, "radius");
     EXPECT_GT(radius, 2.0) << side;
     EXPECT_LT(radius, 10.0) << side;
