@@ -323,6 +323,9 @@ int runValidate(const std::vector<std::string>& args, std::ostream& out, std::os
   out << model::formatModelSummary(*loaded);
   out << "\nvalid: " << model_path.string() << " (" << report.warnings.size() << " warning"
       << (report.warnings.size() == 1 ? "" : "s") << ")\n";
+  return kExitOk;
+}
+
 int runConvert(const std::vector<std::string>& args, std::ostream& out) {
   const ParsedArgs parsed = parseArgs(args, "convert", {"--data", "--out"}, {});
   if (parsed.help) {
