@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -97,64 +98,105 @@ void BackwardEulerStepper::updateJacobian(const SimTK::Vector& u, const SimTK::V
 }
 
 bool BackwardEulerStepper::tryStep(double h) {
+  // A trial state can be so far off (a huge Newton update) that Simbody refuses to realize it,
+  // e.g. a non-finite inertia in G; that is a failed step to be cut, like a non-finite force.
+  try {
+    return tryNewton(h);
+  } catch (const std::exception& e) {
+    jacobian_valid_ = false;
+    return false;
+  }
+}
+
+double BackwardEulerStepper::calcResidual(const SimTK::Vector& u, const SimTK::Vector& z, double h,
+                                          Eigen::VectorXd* r_u, Eigen::VectorXd* r_z) {
+  evaluate(u, z, h);
+  const SimTK::Vector& udot = trial_.getUDot();
+  const SimTK::Vector& zdot = trial_.getZDot();
+  r_u->resize(u.size());
+  r_z->resize(z.size());
+  double norm = 0;
+  for (int i = 0; i < u.size(); ++i) {
+    (*r_u)[i] = u[i] - state_.getU()[i] - h * udot[i];
+    norm = std::max(norm, std::abs((*r_u)[i]));
+  }
+  for (int i = 0; i < z.size(); ++i) (*r_z)[i] = z[i] - state_.getZ()[i] - h * zdot[i];
+  return std::isfinite(norm) && allFinite(zdot) ? norm : std::numeric_limits<double>::infinity();
+}
+
+bool BackwardEulerStepper::tryNewton(double h) {
   const int nu = state_.getNU();
   const int nz = state_.getNZ();
   // Explicit predictor from the accelerations at t_n.
   SimTK::Vector u = state_.getU() + h * state_.getUDot();
   SimTK::Vector z = state_.getZ() + h * state_.getZDot();
+  Eigen::VectorXd r_u, r_z, trial_r_u, trial_r_z;
+  double residual = calcResidual(u, z, h, &r_u, &r_z);
+  if (!std::isfinite(residual)) return false;
   bool fresh_jacobian = false;
   if (!jacobian_valid_ || jacobian_h_ != h) {
     updateJacobian(u, z, h);
     fresh_jacobian = true;
   }
-  Eigen::VectorXd residual(nu);
+  SimTK::Vector trial_u(nu), trial_z(nz);
   for (int iteration = 1; iteration <= settings_.max_iterations; ++iteration) {
-    evaluate(u, z, h);
     ++stats_.newton_iterations;
-    const SimTK::Vector& udot = trial_.getUDot();
-    const SimTK::Vector& zdot = trial_.getZDot();
-    if (!allFinite(udot) || !allFinite(zdot)) return false;
-    for (int i = 0; i < nu; ++i) residual[i] = u[i] - state_.getU()[i] - h * udot[i];
-    const Eigen::VectorXd du = -jacobian_lu_.solve(residual);
-    double max_du = 0, max_dz = 0;
-    for (int i = 0; i < nu; ++i) {
-      u[i] += du[i];
-      max_du = std::max(max_du, std::abs(du[i]));
-    }
-    for (int i = 0; i < nz; ++i) {
-      const double dz = -(z[i] - state_.getZ()[i] - h * zdot[i]) / z_diagonal_[i];
-      z[i] += dz;
-      max_dz = std::max(max_dz, std::abs(dz));
-    }
+    const Eigen::VectorXd du = -jacobian_lu_.solve(r_u);
+    Eigen::VectorXd dz(nz);
+    for (int i = 0; i < nz; ++i) dz[i] = -r_z[i] / z_diagonal_[i];
+    const double max_du = du.lpNorm<Eigen::Infinity>();
+    const double max_dz = nz > 0 ? dz.lpNorm<Eigen::Infinity>() : 0.0;
     if (!std::isfinite(max_du) || !std::isfinite(max_dz)) return false;
-    const bool converged =
-        max_du <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(u) &&
-        max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(z);
-    if (converged) {
-      // The accepted state: discrete variables that Simbody updates once per step (such as a
-      // cable path's continuation data) are advanced before its final realization.
-      setTrial(u, z, h);
-      trial_.autoUpdateDiscreteVariables();
-      system_.realize(trial_, SimTK::Stage::Acceleration);
-      ++stats_.realizations;
-      if (!allFinite(trial_.getUDot()) || !allFinite(trial_.getZDot())) return false;
-      // A move keeps the realized cache (a copy would drop it). The old state becomes the next
-      // trial, whose q, u, z and t are all overwritten before use; its discrete variables are
-      // one step old, which only matters for hints such as a cable's continuation data.
-      std::swap(state_, trial_);
-      // Slow convergence means the Jacobian has gone stale: form a new one next step.
-      if (iteration > 4) jacobian_valid_ = false;
-      ++stats_.steps;
-      return true;
+    for (int i = 0; i < nu; ++i) trial_u[i] = u[i] + du[i];
+    for (int i = 0; i < nz; ++i) trial_z[i] = z[i] + dz[i];
+    if (max_du <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial_u) &&
+        max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial_z)) {
+      return acceptStep(trial_u, trial_z, h, iteration);
     }
-    // Modified Newton stalls with an old Jacobian (contact made or broken): refresh it once.
-    if (iteration == 4 && !fresh_jacobian) {
+    // Newton with a stale Jacobian (a contact made since it was formed) can run away: when the
+    // residual does not fall, form the Jacobian afresh at the current iterate and redo the
+    // update; with a fresh one, halve the update until the residual falls.
+    double trial_residual = calcResidual(trial_u, trial_z, h, &trial_r_u, &trial_r_z);
+    if (!(trial_residual < residual) && !fresh_jacobian) {
       updateJacobian(u, z, h);
       fresh_jacobian = true;
+      continue;
     }
+    for (int halving = 0; halving < 5 && !(trial_residual < residual); ++halving) {
+      const double scale = std::ldexp(1.0, -(halving + 1));
+      for (int i = 0; i < nu; ++i) trial_u[i] = u[i] + scale * du[i];
+      for (int i = 0; i < nz; ++i) trial_z[i] = z[i] + scale * dz[i];
+      trial_residual = calcResidual(trial_u, trial_z, h, &trial_r_u, &trial_r_z);
+    }
+    if (!std::isfinite(trial_residual)) return false;
+    u = trial_u;
+    z = trial_z;
+    r_u.swap(trial_r_u);
+    r_z.swap(trial_r_z);
+    residual = trial_residual;
+    fresh_jacobian = false;
   }
   jacobian_valid_ = false;
   return false;
+}
+
+bool BackwardEulerStepper::acceptStep(const SimTK::Vector& u, const SimTK::Vector& z, double h,
+                                      int iterations) {
+  // The accepted state: discrete variables that Simbody updates once per step (such as a cable
+  // path's continuation data) are advanced before its final realization.
+  setTrial(u, z, h);
+  trial_.autoUpdateDiscreteVariables();
+  system_.realize(trial_, SimTK::Stage::Acceleration);
+  ++stats_.realizations;
+  if (!allFinite(trial_.getUDot()) || !allFinite(trial_.getZDot())) return false;
+  // A move keeps the realized cache (a copy would drop it). The old state becomes the next
+  // trial, whose q, u, z and t are all overwritten before use; its discrete variables are one
+  // step old, which only matters for hints such as a cable's continuation data.
+  std::swap(state_, trial_);
+  // Slow convergence means the Jacobian has gone stale: form a new one next step.
+  if (iterations > 3) jacobian_valid_ = false;
+  ++stats_.steps;
+  return true;
 }
 
 void BackwardEulerStepper::advance(double h) {

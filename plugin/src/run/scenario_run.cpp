@@ -5,6 +5,7 @@
 #include <memory>
 #include <vector>
 
+#include <Eigen/Geometry>
 #include <Simbody.h>
 #include <tinyxml2.h>
 
@@ -21,6 +22,8 @@
 
 namespace jawsim::plugin::run {
 namespace {
+
+using fem::InputError;
 
 /// The scenario's excitations as the muscles see them; zero before t = 0 (while settling).
 class ScheduledExcitation : public muscle::ExcitationSource {
@@ -273,8 +276,8 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
       for (long long k = 1; k <= samples; ++k) {
         advancer->stepTo(std::min(scenario.duration_s, static_cast<double>(k) * sample_dt));
         const SimTK::State& s = advancer->getState();
-        for (SimTK::Real value : s.getQ()) {
-          if (!std::isfinite(value)) {
+        for (int i = 0; i < s.getNQ(); ++i) {
+          if (!std::isfinite(s.getQ()[i])) {
             throw std::runtime_error("the state became non-finite at t = " +
                                      output::formatDouble(s.getTime()) +
                                      " s (try a smaller step or a tighter accuracy)");

@@ -9,7 +9,9 @@
 ///
 /// by Newton's method. Simbody supplies u̇ and ż through realize(Acceleration). The Jacobian of
 /// the u-residual over u is formed by finite differences over the few rigid mobilities
-/// (6 for the jaw) and kept across steps while Newton converges fast (modified Newton); the
+/// (6 for the jaw) and kept across steps while Newton converges fast (modified Newton); it is
+/// formed afresh whenever an update fails to lower the residual (a contact made since), and
+/// with a fresh Jacobian such an update is halved until it does (a backtracking search). The
 /// z-residual uses the diagonal of ∂ż/∂z, found with one perturbation of all z at once, which is
 /// exact for independent first-order states such as muscle activations (whose ż_i depends on
 /// z_i and t only) and convergent for the others (ż depending on q and u is iterated).
@@ -53,6 +55,13 @@ class BackwardEulerStepper {
  private:
   /// One step of size h from state_; false (state_ unchanged) when Newton fails.
   bool tryStep(double h);
+  bool tryNewton(double h);
+  /// Evaluates at (u, z): the residuals r_u = u − u_n − h·u̇ and r_z likewise; returns ‖r_u‖∞,
+  /// or +∞ when anything is non-finite.
+  double calcResidual(const SimTK::Vector& u, const SimTK::Vector& z, double h,
+                      Eigen::VectorXd* r_u, Eigen::VectorXd* r_z);
+  /// Makes (u, z) the state at t_n + h.
+  bool acceptStep(const SimTK::Vector& u, const SimTK::Vector& z, double h, int iterations);
   /// A step of h, cut into halves (recursively) while a part fails.
   void advance(double h);
   /// Sets t_n + h, q = q_n + h N(q_n) u (quaternions normalised), u and z into trial_.
