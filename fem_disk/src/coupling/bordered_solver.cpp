@@ -34,15 +34,24 @@ void BorderedSolver::setBorder(const Eigen::Ref<const Eigen::MatrixXd>& B, const
     Z_.col(j) = solution;
   }
   E_ = E;
-  S_ = C - E_ * Z_;
+  // Column by column (matrix-vector products): Eigen would run this thin GEMM on its OpenMP
+  // team, which on 2 busy cores made m = 12 take 17× as long as m = 6 (measured).
+  Eigen::MatrixXd EZ(m, m);
+  for (Eigen::Index j = 0; j < m; ++j) EZ.col(j).noalias() = E_ * Z_.col(j);
+  S_ = C - EZ;
   rcond_ = 1;
   if (m > 0) {
     lu_.compute(S_);
     rcond_ = lu_.rcond();
-    if (!(rcond_ >= 1e-14)) {
+    // S is a difference: judge its smallest singular value (≈ rcond ‖S‖₁) against the size of the
+    // terms it came from, since cancellation to round-off leaves a "well-conditioned" noise matrix.
+    const double terms = C.lpNorm<1>() + EZ.lpNorm<1>();
+    const double smallest = rcond_ * S_.lpNorm<1>();
+    if (!(smallest > kSingularTolerance * terms)) {
       bordered_ = false;
-      throw std::runtime_error("bordered solve: the Schur complement C - E A^-1 B is singular (reciprocal condition " +
-                               std::to_string(rcond_) + "): the coupled system has no unique solution");
+      throw std::runtime_error("bordered solve: the Schur complement S = C - E A^-1 B is singular (smallest singular "
+                               "value ~" + std::to_string(smallest) + " against terms of size " + std::to_string(terms) +
+                               "): the coupled system has no unique solution");
     }
   }
   bordered_ = true;

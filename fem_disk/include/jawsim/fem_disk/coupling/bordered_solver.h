@@ -28,6 +28,9 @@ namespace jawsim::fem {
 
 class BorderedSolver {
  public:
+  /// Relative size below which the Schur complement counts as singular (see setBorder).
+  static constexpr double kSingularTolerance = 1e-12;
+
   /// Symbolic analysis of A's pattern (upper triangle). Once per pattern.
   void analyzePattern(const SparseMatrix& A_upper);
   /// Numeric factorisation of A with the analysed pattern (analysing first if needed). Returns
@@ -35,7 +38,8 @@ class BorderedSolver {
   bool factorize(const SparseMatrix& A_upper);
   /// Sets the border for the current factor of A: B (n×m), E (m×n), C (m×m); forms Z = A⁻¹B and
   /// the LU of S = C − E Z. Requires a successful `factorize`. Throws std::runtime_error if S is
-  /// numerically singular (reciprocal condition estimate < 1e-14): the coupled system is.
+  /// numerically singular — its smallest singular value (estimated as rcond(S)·‖S‖₁) is at most
+  /// kSingularTolerance·(‖C‖₁ + ‖E Z‖₁) — since the coupled system then is.
   void setBorder(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::MatrixXd>& E,
                  const Eigen::Ref<const Eigen::MatrixXd>& C);
   /// The symmetric case E = Bᵀ.
