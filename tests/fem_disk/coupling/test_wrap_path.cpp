@@ -165,3 +165,38 @@ TEST(WrapPath, GradientsAndHessianMatchFiniteDifferences) {
 
 }  // namespace
 }  // namespace jawsim::fem
+
+namespace jawsim::fem {
+namespace {
+
+// The lineage's anterior ligaments (model.yaml ligaments.list / wrap_cylinders, world frame, mm):
+// the disk particle, the mandible marker, and the wrap cylinder (centre, local z axis, radius 4).
+// model.yaml gives the straight initial lengths and the wrapped ones ArtiSynth's MultiPointSpring
+// found on its first wrap update (30 knots): 4.9199 → 4.9222 mm (left), 3.9449 → 3.9703 mm (right).
+struct LineageAnterior {
+  Eigen::Vector3d particle, marker, center, axis;
+  double straight_mm, wrapped_mm;
+};
+
+TEST(WrapPath, ReproducesTheLineageAnteriorLigamentLengths) {
+  const LineageAnterior cases[] = {
+      {{55.350088, -11.363722, -2.577965}, {57.320702, -11.358528, -7.085973}, {54.812, -6.8707, -4.7085},
+       {0.964280963, -0.248668436, -0.0912482}, 4.9199, 4.9222},
+      {{-43.165001, -8.512966, -4.814391}, {-45.50147, -9.072108, -7.943355}, {-45.3936, -5.09499, -6.75523},
+       {0.987781609, 0.103969227, 0.116094328}, 3.9449, 3.9703},
+  };
+  for (const LineageAnterior& c : cases) {
+    const WrapCylinder cylinder{c.center * 1e-3, c.axis.normalized(), 4e-3};
+    const Eigen::Vector3d P = c.particle * 1e-3, Q = c.marker * 1e-3;
+    EXPECT_NEAR(calcStraightPath(P, Q).length_m * 1e3, c.straight_mm, 1e-4);
+    const PathGeometry path = calcCylinderWrapPath(P, Q, cylinder);
+    EXPECT_TRUE(path.wrapped);  // the straight segment passes within the radius of the axis
+    // Agrees with ArtiSynth's (30-knot) wrap to the 4 decimals model.yaml prints
+    // (measured: 4.92219 and 3.97027 mm).
+    EXPECT_NEAR(path.length_m * 1e3, c.wrapped_mm, 5e-5);
+    EXPECT_GT(path.length_m * 1e3, c.straight_mm);
+  }
+}
+
+}  // namespace
+}  // namespace jawsim::fem
