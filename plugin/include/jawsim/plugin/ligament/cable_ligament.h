@@ -1,0 +1,89 @@
+#pragma once
+/// @file
+/// CableLigament: a model::Ligament as a Simbody force element. The ligament follows a
+/// SimTK::CablePath (frictionless, massless, uniform tension) from points[0] through the via
+/// points (CableObstacle::ViaPoint, fixed eyelets) to points.back(), optionally over one
+/// wrap cylinder (CableObstacle::Surface with ContactGeometry::Cylinder), and pulls with the
+/// LigamentLaw tension F(l, l̇) through CablePath::applyBodyForces.
+///
+/// The wrap cylinder. Its axis is the z axis of the obstacle frame S, placed on its body by
+/// X_BS (origin at the model's centre, z along the model's axis). It sits in the one path
+/// segment (points[i], points[i+1]) whose straight line passes nearest the axis at the model's
+/// initial pose, on the side that segment passes (the shorter wrap). The constructor gives
+/// Simbody the 2-D tangent points and the arc's middle as contact-point hints and near point,
+/// so the path initialises on that side.
+///
+/// Lift-off (measured with the Debian Simbody 3.7 library; tests/plugin/ligament): Simbody's
+/// CablePath keeps a surface obstacle active whatever the geometry. When the straight line
+/// between the cylinder's neighbours clears the cylinder, it does NOT lift off: it follows a
+/// "flipped" geodesic whose length counts negatively, so the reported length exceeds the
+/// straight length (by 3 % when the line clears the axis by 1.5 R in the tested set-up), and
+/// its continuation breaks down when the line comes back onto the cylinder. Its own lift-off
+/// event (a witness on that geodesic length) disables the obstacle for good, never touches
+/// down again, and leaves a State whose cache is out of date. So this class supports only
+/// ligaments that stay wrapped:
+///  - the constructor refuses (InputError) a cylinder that the initial straight path misses,
+///    or a neighbour point inside the cylinder;
+///  - every evaluation (force, length, tension, energy) checks the wrap clearance
+///    R − (offset of the straight neighbour-to-neighbour line toward the wrap side) and throws
+///    InputError naming the ligament once it is below −1e-6·R (lifted off). Place the cylinder
+///    so that the ligament stays on it over the whole motion.
+/// Also measured: the 3.7 library prints its path-solver iterations to std::cout at every
+/// Position realization of a path with a surface obstacle (and a line per path in
+/// realizeTopology); paths with via points only stay quiet after topology.
+///
+/// The path found depends on history: Simbody starts each path solve from the previous
+/// solution held in the State (continuation), so a realization after a large jump in q may
+/// converge to another geodesic. Integrators take small steps, which is what it is built for.
+
+#include <string>
+#include <vector>
+
+#include <Simbody.h>
+
+#include "jawsim/plugin/ligament/ligament_law.h"
+#include "jawsim/plugin/model/jaw_model.h"
+
+namespace jawsim::plugin::ligament {
+
+namespace internal {
+class CableLigamentImpl;
+}
+
+/// A ligament along a Simbody cable path (see the file comment). A handle: copies refer to
+/// the same force element, which the GeneralForceSubsystem owns.
+class CableLigament : public SimTK::Force::Custom {
+ public:
+  /// Adds model.ligaments[ligament_index] to `forces`, its path to `cables`.
+  /// @param mobilized_bodies the Simbody body of each model body (same indices as
+  ///        model.bodies; the root's is Ground).
+  /// @throws InputError if the law's parameters are out of range, the ligament has < 2 points,
+  ///         a body index is out of range, or the wrap cylinder is invalid (radius ≤ 0, zero
+  ///         axis, missed by the initial straight path, a neighbour point inside it).
+  CableLigament(SimTK::GeneralForceSubsystem& forces, SimTK::CableTrackerSubsystem& cables,
+                const model::JawModel& model, int ligament_index,
+                const std::vector<SimTK::MobilizedBody>& mobilized_bodies);
+
+  const std::string& getName() const;
+  const LigamentLaw& getLaw() const;
+  const SimTK::CablePath& getCablePath() const;
+  bool hasWrapCylinder() const;
+  /// Index i of the segment (points[i], points[i+1]) the cylinder sits in; −1 without one.
+  int getWrapSegment() const;
+
+  /// Path length l [m]; state realized to Position.
+  double getLength(const SimTK::State& state) const;
+  /// Lengthening speed l̇ [m/s]; state realized to Velocity.
+  double getLengtheningSpeed(const SimTK::State& state) const;
+  /// Tension F(l, l̇) ≥ 0 [N] of the ligament law; state realized to Velocity.
+  double getTension(const SimTK::State& state) const;
+  /// Wrap clearance [m]: R minus the offset of the straight line between the cylinder's
+  /// neighbours toward the wrap side; > 0 while the cable is pressed onto the cylinder, 0 at
+  /// lift-off. NaN without a cylinder. State realized to Position.
+  double getWrapClearance(const SimTK::State& state) const;
+
+ private:
+  const internal::CableLigamentImpl& getImpl() const;
+};
+
+}  // namespace jawsim::plugin::ligament
