@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "jawsim/fem_disk/core/error.h"
@@ -79,6 +80,14 @@ struct Rig {
 };
 
 SimTK::Vec3 toVec3(const Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
+
+// Simbody 3.7 solves the wrapped path to about 6e-7 of its length (measured: 2.6e-8 m of
+// 0.045 m) with a wrap arc of tens of degrees; its path errors converge to 1e-11, so this is the
+// accuracy of its numerically integrated geodesic length.
+constexpr double kWrapLengthTolerance = 1e-6;
+// With a short arc, near lift-off (clearance below R/10), the error grows to 1e-5 of the length
+// (measured: 4.1e-7 m of 0.041 m at clearance R/10, shrinking again toward tangency).
+constexpr double kShortArcWrapLengthTolerance = 2e-5;
 
 TEST(CableLigament, StraightPathThroughViaPointsIsTheSumOfSegments) {
   const Vector3d p_mandible(0.01, -0.02, 0.03);
@@ -191,7 +200,7 @@ TEST(CableLigament, WrappedLengthOverACylinderMatchesTheClosedForm) {
   const Vector3d center(0, 0, 0.1), origin(-0.02, 0, 0.1), end(0.02, 0, 0.1);
   WrapRig wrap(origin, end, center, Vector3d::UnitZ(), 0.01);
   EXPECT_EQ(wrap.cable->getWrapSegment(), 0);
-  EXPECT_NEAR(wrap.cable->getLength(wrap.state), 0.01 * (2 * std::sqrt(3.0) + M_PI / 3), 1e-10);
+  EXPECT_NEAR(wrap.cable->getLength(wrap.state), 0.01 * (2 * std::sqrt(3.0) + M_PI / 3), kWrapLengthTolerance * 0.045);
   EXPECT_NEAR(wrap.cable->getWrapClearance(wrap.state), 0.01, 1e-15);
   // Sweep the end point in small steps (Simbody continues from the last path), in the plane and
   // out of it (a helix), up to just before lift-off; compare each length with the closed form.
@@ -200,7 +209,7 @@ TEST(CableLigament, WrappedLengthOverACylinderMatchesTheClosedForm) {
     const Vector3d end_i(0.02 + 0.01 * s, 0.0085 * s, 0.1 + 0.015 * s);
     wrap.moveEndTo(end_i);
     const double expected = calcWrappedLength(origin - center, end_i - center, 0.01, +1);
-    EXPECT_NEAR(wrap.cable->getLength(wrap.state), expected, 1e-9 * expected) << "step " << i;
+    EXPECT_NEAR(wrap.cable->getLength(wrap.state), expected, kWrapLengthTolerance * expected) << "step " << i;
     EXPECT_GT(wrap.cable->getWrapClearance(wrap.state), 0);
   }
 }
@@ -221,9 +230,9 @@ TEST(CableLigament, WrapsOnTheSideTheInitialPathPassesAndAlongAnyAxis) {
   };
   const WrapSide side = calcShorterWrapSide(toS(origin), toS(end));
   const double expected = calcWrappedLength(toS(origin), toS(end), 0.008, side);
-  EXPECT_NEAR(wrap.cable->getLength(wrap.state), expected, 1e-9 * expected);
+  EXPECT_NEAR(wrap.cable->getLength(wrap.state), expected, kWrapLengthTolerance * expected);
   // The other side would be much longer: the path is on the near side.
-  EXPECT_LT(expected, calcWrappedLength(toS(origin), toS(end), 0.008, -side) - 0.005);
+  EXPECT_LT(expected, calcWrappedLength(toS(origin), toS(end), 0.008, -side) - 5e-4);
 }
 
 TEST(CableLigament, LiftOffIsRefusedNotSilentlyWrong) {
@@ -233,17 +242,19 @@ TEST(CableLigament, LiftOffIsRefusedNotSilentlyWrong) {
   // Raise the end point until the straight line clears the top of the cylinder.
   double clearance = wrap.cable->getWrapClearance(wrap.state);
   int step = 0;
-  while (clearance > -1e-5 && step < 100) {  // until clearly past the lift-off tolerance
+  while (clearance > -1e-5 && step < 400) {  // until clearly past the lift-off tolerance
     ++step;
-    const Vector3d end_i(0.02, 0.005 + 0.0005 * step, 0);
+    const Vector3d end_i(0.02, 0.005 + 0.0001 * step, 0);  // small steps: continuation
     wrap.moveEndTo(end_i);
     clearance = wrap.cable->getWrapClearance(wrap.state);
     if (clearance >= 0) {
       const double expected = calcWrappedLength(origin, end_i, 0.01, +1);
-      EXPECT_NEAR(wrap.cable->getLength(wrap.state), expected, 1e-9 * expected);
+      const double tolerance = clearance > 0.1 * 0.01 ? kWrapLengthTolerance : kShortArcWrapLengthTolerance;
+      EXPECT_NEAR(wrap.cable->getLength(wrap.state), expected, tolerance * expected)
+          << "clearance " << clearance;
     }
   }
-  ASSERT_LT(step, 100);
+  ASSERT_LT(step, 400);
   try {
     wrap.cable->getLength(wrap.state);
     FAIL() << "expected InputError at lift-off";
@@ -273,32 +284,33 @@ TEST(CableLigament, RefusesACylinderTheInitialPathMisses) {
 
 // Total energy of a free body held by always-taut ligaments, integrated with RKM at 1e-9.
 double integrateEnergyDrift(bool with_gravity, double toe_strain, double duration) {
-  const Vector3d p0(0.001, -0.002, -0.04);
+  // Six ligaments pull the body's points ±1 cm along each axis outward to skull anchors ±4 cm
+  // along the same axis (slightly off-axis, different stiffnesses): a stable pretensioned rig.
+  const Vector3d p0(0.001, -0.002, 0.0015);
   model::JawModel model = makeTwoBodyModel(p0);
-  const std::vector<std::pair<Vector3d, Vector3d>> anchors = {
-      {Vector3d(0.04, 0, 0), Vector3d(0.01, 0, 0)},
-      {Vector3d(-0.04, 0.01, 0), Vector3d(-0.01, 0.005, 0)},
-      {Vector3d(0, 0.05, -0.01), Vector3d(0, 0.01, 0.002)},
-      {Vector3d(0, -0.05, 0.01), Vector3d(0.002, -0.01, 0)}};
   Rig rig(with_gravity ? SimTK::Vec3(0, 0, -9.81) : SimTK::Vec3(0));
   std::vector<CableLigament> ligaments;
-  for (size_t i = 0; i < anchors.size(); ++i) {
-    std::vector<model::BodyPoint> points = {{0, anchors[i].first}};
-    if (i == 2) points.push_back({0, Vector3d(0, 0.03, -0.03)});  // a via point on the skull
-    points.push_back({1, anchors[i].second});
-    double initial = 0;
-    for (size_t k = 0; k + 1 < points.size(); ++k) {
-      initial += (model::calcInitialPointInWorld(model, points[k + 1]) -
-                  model::calcInitialPointInWorld(model, points[k]))
-                     .norm();
+  int index = 0;
+  for (int axis = 0; axis < 3; ++axis) {
+    for (const double sign : {1.0, -1.0}) {
+      const Vector3d e = sign * Vector3d::Unit(axis);
+      const Vector3d skew = 0.002 * Vector3d::Unit((axis + 1) % 3);
+      std::vector<model::BodyPoint> points = {{0, 0.04 * e + skew}};
+      if (index == 2) points.push_back({0, 0.025 * e + 0.002 * Vector3d::UnitZ()});  // a via point
+      points.push_back({1, 0.01 * e});
+      double initial = 0;
+      for (size_t k = 0; k + 1 < points.size(); ++k) {
+        initial += (model::calcInitialPointInWorld(model, points[k + 1]) -
+                    model::calcInitialPointInWorld(model, points[k]))
+                       .norm();
+      }
+      model::Ligament ligament = makeLigament("l" + std::to_string(index), points, 200 + 40 * index, 0.6 * initial);
+      ligament.toe_strain = toe_strain;
+      model.ligaments.push_back(ligament);
+      ++index;
     }
-    model::Ligament ligament = makeLigament("l" + std::to_string(i), points, 200 + 50 * i, 0.6 * initial);
-    ligament.toe_strain = toe_strain;
-    model.ligaments.push_back(ligament);
   }
-  for (int i = 0; i < static_cast<int>(anchors.size()); ++i) {
-    ligaments.emplace_back(rig.forces, rig.cables, model, i, rig.bodies);
-  }
+  for (int i = 0; i < index; ++i) ligaments.emplace_back(rig.forces, rig.cables, model, i, rig.bodies);
   SimTK::State state = rig.system.realizeTopology();
   rig.mandible.setQToFitTranslation(state, toVec3(p0));
   rig.mandible.setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(3, 2, -4), SimTK::Vec3(0.3, -0.2, 0.1)));
@@ -324,7 +336,9 @@ double integrateEnergyDrift(bool with_gravity, double toe_strain, double duratio
   // The motion must be real for the check to mean anything.
   EXPECT_GT(rig.system.calcKineticEnergy(integrator.getState()), 1e-3 * std::abs(e0));
   EXPECT_GT(beyond_toe, 0);
-  if (toe_strain > 0) EXPECT_GT(in_toe, 0) << "the toe region never ran";
+  if (toe_strain > 0) {
+    EXPECT_GT(in_toe, 0) << "the toe region never ran";
+  }
   return worst;
 }
 

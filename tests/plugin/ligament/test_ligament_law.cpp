@@ -30,8 +30,11 @@ TEST(LigamentLaw, NoForceWhileSlackEvenWhenLengthening) {
 TEST(LigamentLaw, LinearWhenTaut) {
   const LigamentLaw law(kK, kL0, 0.0, 0.0);
   for (const double stretch : {1e-6, 1e-3, 4e-3}) {
-    EXPECT_DOUBLE_EQ(law.calcTension(kL0 + stretch, 0.0), kK * stretch);
-    EXPECT_DOUBLE_EQ(law.calcPotentialEnergy(kL0 + stretch), 0.5 * kK * stretch * stretch);
+    // (l0 + Δ) − l0 rounds by up to an ulp of l0 (~1e-17 m).
+    const double stretch_rounding = 1e-16;
+    EXPECT_NEAR(law.calcTension(kL0 + stretch, 0.0), kK * stretch, kK * stretch_rounding);
+    EXPECT_NEAR(law.calcPotentialEnergy(kL0 + stretch), 0.5 * kK * stretch * stretch,
+                kK * stretch * stretch_rounding);
   }
 }
 
@@ -41,13 +44,14 @@ TEST(LigamentLaw, ToeRegionValuesAndC1Continuity) {
   const double dt = toe_strain * kL0;
   EXPECT_DOUBLE_EQ(law.getToeStretch(), dt);
   // Inside the toe: k Δ²/(2Δt); beyond: k (Δ − Δt/2).
-  EXPECT_DOUBLE_EQ(law.calcTension(kL0 + 0.5 * dt, 0.0), kK * 0.25 * dt * dt / (2 * dt));
-  EXPECT_DOUBLE_EQ(law.calcTension(kL0 + 3 * dt, 0.0), kK * 2.5 * dt);
+  EXPECT_NEAR(law.calcTension(kL0 + 0.5 * dt, 0.0), kK * 0.25 * dt * dt / (2 * dt), 1e-12 * kK * dt);
+  EXPECT_NEAR(law.calcTension(kL0 + 3 * dt, 0.0), kK * 2.5 * dt, 1e-12 * kK * dt);
   // Continuity of value and slope at Δ = Δt and at Δ = 0.
   const double eps = 1e-9 * dt;
   const double below = law.calcTension(kL0 + dt - eps, 0.0), above = law.calcTension(kL0 + dt + eps, 0.0);
-  EXPECT_NEAR(below, kK * dt / 2, 1e-12 * kK * dt);
-  EXPECT_NEAR(above, kK * dt / 2, 1e-12 * kK * dt);
+  // Both sides within the slope times the step (k·ε) of the common value k·Δt/2.
+  EXPECT_NEAR(below, kK * dt / 2, 2 * kK * eps);
+  EXPECT_NEAR(above, kK * dt / 2, 2 * kK * eps);
   const double slope_below = law.calcTensionAndDerivatives(kL0 + dt - eps, 0.0).dTension_dLength_N_per_m;
   const double slope_above = law.calcTensionAndDerivatives(kL0 + dt + eps, 0.0).dTension_dLength_N_per_m;
   EXPECT_NEAR(slope_below, kK, 1e-6 * kK);
@@ -62,8 +66,8 @@ TEST(LigamentLaw, ToeRegionValuesAndC1Continuity) {
 TEST(LigamentLaw, DampingActsOnlyWhileTautAndNeverPushes) {
   const LigamentLaw law(kK, kL0, kC, 0.0);
   const double stretch = 1e-3, elastic = kK * stretch;
-  EXPECT_DOUBLE_EQ(law.calcTension(kL0 + stretch, 0.1), elastic + kC * 0.1);
-  EXPECT_DOUBLE_EQ(law.calcTension(kL0 + stretch, -0.1), elastic - kC * 0.1);
+  EXPECT_NEAR(law.calcTension(kL0 + stretch, 0.1), elastic + kC * 0.1, 1e-12 * elastic);
+  EXPECT_NEAR(law.calcTension(kL0 + stretch, -0.1), elastic - kC * 0.1, 1e-12 * elastic);
   // Fast shortening: k Δ + c l̇ < 0 → clamped at 0 (tension-only).
   const double fast = -2 * elastic / kC;
   EXPECT_EQ(law.calcTension(kL0 + stretch, fast), 0.0);
@@ -100,8 +104,10 @@ TEST(LigamentLaw, DerivativesAndEnergyMatchCentralDifferences) {
 TEST(LigamentLaw, EnergyIsContinuousAtTheEndOfTheToe) {
   const LigamentLaw law(kK, kL0, 0.0, 0.05);
   const double dt = law.getToeStretch(), eps = 1e-12;
-  EXPECT_NEAR(law.calcPotentialEnergy(kL0 + dt - eps), kK * dt * dt / 6, 1e-12);
-  EXPECT_NEAR(law.calcPotentialEnergy(kL0 + dt + eps), kK * dt * dt / 6, 1e-12);
+  // Within the force times the step (F·ε, F = k·Δt/2) of the common value k·Δt²/6.
+  const double tolerance = 2 * kK * dt / 2 * eps;
+  EXPECT_NEAR(law.calcPotentialEnergy(kL0 + dt - eps), kK * dt * dt / 6, tolerance);
+  EXPECT_NEAR(law.calcPotentialEnergy(kL0 + dt + eps), kK * dt * dt / 6, tolerance);
 }
 
 TEST(LigamentLaw, RefusesBadParameters) {
