@@ -40,7 +40,8 @@ PseudoNormals calcPseudoNormals(const fem::TriMesh& mesh) {
     normals.face[t] = n / area2;
     for (int k = 0; k < 3; ++k) {
       const int i = tri[k], j = tri[(k + 1) % 3], l = tri[(k + 2) % 3];
-      edge_sum[std::minmax(i, j)] += normals.face[t];
+      // (Eigen vectors default-construct uninitialised: start each sum at zero explicitly.)
+      edge_sum.try_emplace(std::minmax(i, j), Eigen::Vector3d::Zero()).first->second += normals.face[t];
       const Eigen::Vector3d e1 = mesh.vertices.col(j) - mesh.vertices.col(i);
       const Eigen::Vector3d e2 = mesh.vertices.col(l) - mesh.vertices.col(i);
       const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
@@ -50,7 +51,8 @@ PseudoNormals calcPseudoNormals(const fem::TriMesh& mesh) {
   for (int t = 0; t < nt; ++t) {
     const Eigen::Vector3i tri = mesh.triangles.col(t);
     for (int k = 0; k < 3; ++k) {
-      normals.edge[3 * static_cast<size_t>(t) + k] = edge_sum[std::minmax(tri[k], tri[(k + 1) % 3])];
+      const auto sum = edge_sum.find(std::minmax(tri[k], tri[(k + 1) % 3]));
+      if (sum != edge_sum.end()) normals.edge[3 * static_cast<size_t>(t) + k] = sum->second;
     }
   }
   return normals;

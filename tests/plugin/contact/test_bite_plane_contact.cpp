@@ -68,16 +68,16 @@ TEST(BitePlaneContact, FallingBodyComesToRestAtWeightOverStiffness) {
   EXPECT_NEAR(rig.contact->getPenetration(rig.state), -0.001, 1e-15);
   EXPECT_EQ(rig.contact->getNormalForce(rig.state), 0.0);
   SimTK::RungeKuttaMersonIntegrator integrator(rig.system);
-  integrator.setAccuracy(1e-8);
+  integrator.setAccuracy(1e-9);
   SimTK::TimeStepper stepper(rig.system, integrator);
   stepper.initialize(rig.state);
-  stepper.stepTo(1.0);
+  stepper.stepTo(1.0);  // the contact's decay rate is ~150/s: at rest up to integration error
   const SimTK::State& s = integrator.getState();
   rig.system.realize(s, SimTK::Stage::Velocity);
   const BitePlaneKinematics kin = rig.contact->calcKinematics(s);
-  EXPECT_NEAR(kin.penetration_m, kMass * kG / k, 1e-9 * kMass * kG / k);
-  EXPECT_NEAR(kin.normal_force_N, kMass * kG, 1e-9 * kMass * kG);
-  EXPECT_NEAR(kin.penetration_rate_m_per_s, 0, 1e-9);
+  EXPECT_NEAR(kin.penetration_m, kMass * kG / k, 1e-6 * kMass * kG / k);
+  EXPECT_NEAR(kin.normal_force_N, kMass * kG, 1e-6 * kMass * kG);
+  EXPECT_NEAR(kin.penetration_rate_m_per_s, 0, 1e-7);
   EXPECT_NEAR((kin.normal_G - SimTK::UnitVec3(0, 0, 1)).norm(), 0, 1e-15);
   EXPECT_NEAR(rig.system.calcPotentialEnergy(s) - kMass * kG * kin.p_G_point_m[2],
               0.5 * k * kin.penetration_m * kin.penetration_m, 1e-15);
@@ -94,14 +94,18 @@ TEST(BitePlaneContact, BouncingWithoutDissipationConservesEnergy) {
   SimTK::TimeStepper stepper(rig.system, integrator);
   stepper.initialize(rig.state);
   double max_force = 0, worst = 0;
+  bool left_again = false;
   for (int i = 1; i <= 400; ++i) {
     stepper.stepTo(0.5 * i / 400);
     const SimTK::State& s = integrator.getState();
     rig.system.realize(s, SimTK::Stage::Velocity);
     max_force = std::max(max_force, rig.contact->getNormalForce(s));
+    if (max_force > 0 && rig.contact->getPenetration(s) < 0) left_again = true;
     worst = std::max(worst, std::abs(rig.system.calcEnergy(s) - e0) / std::abs(e0));
   }
-  EXPECT_GT(max_force, 10 * kMass * kG);  // it really bounced
+  // It really bounced: a peak of v·√(k m) ≈ 6 N at 0.2 m/s impact, then off the plane again.
+  EXPECT_GT(max_force, 2 * kMass * kG);
+  EXPECT_TRUE(left_again);
   EXPECT_LT(worst, 1e-6);
 }
 

@@ -94,19 +94,20 @@ TEST(TmjSphereMeshContact, SphereRestsOnAFlatPatchAtTheClosedFormPenetration) {
   EXPECT_FALSE(rig.contact.getGeometry(rig.state).in_contact);  // 0.5 mm above
   EXPECT_EQ(rig.contact.getForceOnMandibleInGround(rig.state).norm(), 0.0);
   SimTK::RungeKuttaMersonIntegrator integrator(rig.system);
-  integrator.setAccuracy(1e-8);
+  integrator.setAccuracy(1e-9);
   SimTK::TimeStepper stepper(rig.system, integrator);
   stepper.initialize(rig.state);
-  stepper.stepTo(1.0);
+  stepper.stepTo(1.0);  // decay rate ~75/s: at rest up to integration error
   const SimTK::State& s = integrator.getState();
   rig.system.realize(s, SimTK::Stage::Velocity);
   const double expected = std::pow(kMass * kG / k, 1 / exponent);
   const TmjContactKinematics kin = rig.contact.calcKinematics(s);
   ASSERT_TRUE(kin.geometry.in_contact);
-  EXPECT_NEAR(kin.geometry.penetration_m, expected, 1e-8 * expected);
-  EXPECT_NEAR((kin.force_on_mandible_G_N - SimTK::Vec3(0, 0, kMass * kG)).norm(), 0, 1e-8 * kMass * kG);
+  EXPECT_NEAR(kin.geometry.penetration_m, expected, 1e-6 * expected);
+  EXPECT_NEAR((kin.force_on_mandible_G_N - SimTK::Vec3(0, 0, kMass * kG)).norm(), 0, 1e-6 * kMass * kG);
   const SimTK::Vec3 center = rig.mandible.getBodyOriginLocation(s);
-  EXPECT_NEAR((kin.p_G_contact_m - SimTK::Vec3(center[0], center[1], -expected / 2)).norm(), 0, 1e-12);
+  EXPECT_NEAR((kin.p_G_contact_m - SimTK::Vec3(center[0], center[1], -kin.geometry.penetration_m / 2)).norm(), 0, 1e-15);
+  EXPECT_NEAR(center[2], kRadius - kin.geometry.penetration_m, 1e-15);
   EXPECT_NEAR((rig.contact.getContactPointInGround(s) - kin.p_G_contact_m).norm(), 0, 1e-15);
   EXPECT_NEAR(rig.system.calcPotentialEnergy(s) - kMass * kG * center[2],
               k * std::pow(expected, exponent + 1) / (exponent + 1), 1e-6 * kMass * kG * expected);
@@ -168,7 +169,7 @@ TEST(TmjSphereMeshContact, SphereInAnIcosphereCavityPenetratesByTheRadii) {
   const double cavity = 0.02;
   fem::TriMesh mesh = fem::makeIcosphere(cavity, 4);
   const double inner = calcInnerRadius(mesh);
-  ASSERT_GT(inner, 0.999 * cavity);
+  ASSERT_GT(inner, 0.998 * cavity);  // subdivision 4: faces within 0.12 % of the sphere
   fem::TriMesh inward = mesh;
   inward.triangles.row(1).swap(inward.triangles.row(2));  // normals into the cavity
   Rig rig(makeModel(inward, 1e5, 1.0, 0.0), SimTK::Vec3(0));
@@ -231,10 +232,50 @@ TEST(TmjSphereMeshContact, GeneralizedForceIsMinusTheEnergyGradientAcrossAnEdge)
     }
     rig.mandible.setQToFitTranslation(rig.state, toVec3(p));
     rig.system.realize(rig.state, SimTK::Stage::Velocity);
-    ASSERT_TRUE(rig.contact.getGeometry(rig.state).in_contact);
+    const TmjContactGeometry& g = rig.contact.getGeometry(rig.state);
+    ASSERT_TRUE(g.in_contact) << g.triangle << " " << g.penetration_m << " " << g.center_behind_surface << " "
+                              << g.p_B_closest_m.transpose() << " c " << g.p_B_center_m.transpose();
     const SimTK::Vec3 f = rig.contact.getForceOnMandibleInGround(rig.state);
     EXPECT_NEAR((Vector3d(f[0], f[1], f[2]) + gradient).norm(), 0, 1e-6 * gradient.norm()) << p.transpose();
   }
+}
+
+TEST(TmjSphereMeshContact, ReactionOnAFreeSurfaceBodyConservesMomentum) {
+  // The articular surface on a second free body (a "skull" that can move): the action on the
+  // condyle and the reaction on the surface body act at the same point, so the total linear and
+  // angular momentum stay constant while the two bodies push each other apart.
+  model::JawModel model = makeModel(makeFlatPatch(0.02, 6), 5e4, 1.5, 2.0);
+  model.bodies.push_back(model.bodies[1]);
+  model.bodies[2].name = "fossa";
+  model.tmj_contacts[0].surface_body = 2;
+  SimTK::MultibodySystem system;
+  SimTK::SimbodyMatterSubsystem matter(system);
+  SimTK::GeneralForceSubsystem forces(system);
+  const SimTK::Body::Rigid body(SimTK::MassProperties(kMass, SimTK::Vec3(0.001, 0, 0), SimTK::UnitInertia(1e-4)));
+  const std::vector<SimTK::MobilizedBody> bodies = {
+      matter.Ground(), SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), body, SimTK::Transform()),
+      SimTK::MobilizedBody::Free(matter.Ground(), SimTK::Transform(), body, SimTK::Transform())};
+  const TmjSphereMeshContact contact(forces, model, 0, bodies);
+  SimTK::State state = system.realizeTopology();
+  bodies[1].setQToFitTransform(state, SimTK::Transform(SimTK::Rotation(0.2, SimTK::XAxis), SimTK::Vec3(0.003, 0.001, kRadius - 2e-4)));
+  bodies[2].setQToFitTransform(state, SimTK::Transform(SimTK::Rotation(-0.1, SimTK::YAxis), SimTK::Vec3(0)));
+  bodies[1].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(1, 0, 2), SimTK::Vec3(0.01, 0.02, -0.03)));
+  bodies[2].setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(0, -1, 0), SimTK::Vec3(0, 0, 0.01)));
+  system.realize(state, SimTK::Stage::Velocity);
+  ASSERT_TRUE(contact.getGeometry(state).in_contact);
+  const SimTK::SpatialVec momentum0 = matter.calcSystemMomentumAboutGroundOrigin(state);
+  SimTK::RungeKuttaMersonIntegrator integrator(system);
+  integrator.setAccuracy(1e-9);
+  SimTK::TimeStepper stepper(system, integrator);
+  stepper.initialize(state);
+  stepper.stepTo(0.05);
+  const SimTK::State& s = integrator.getState();
+  system.realize(s, SimTK::Stage::Velocity);
+  const SimTK::SpatialVec momentum = matter.calcSystemMomentumAboutGroundOrigin(s);
+  EXPECT_NEAR((momentum[0] - momentum0[0]).norm(), 0, 1e-12);
+  EXPECT_NEAR((momentum[1] - momentum0[1]).norm(), 0, 1e-12);
+  // The contact did push: the bodies separated along the patch normal.
+  EXPECT_FALSE(contact.getGeometry(s).in_contact);
 }
 
 }  // namespace

@@ -283,7 +283,8 @@ TEST(CableLigament, RefusesACylinderTheInitialPathMisses) {
 }
 
 // Total energy of a free body held by always-taut ligaments, integrated with RKM at 1e-9.
-double integrateEnergyDrift(bool with_gravity, double toe_strain, double duration) {
+double integrateEnergyDrift(bool with_gravity, double toe_strain, double duration, bool with_wrap = false,
+                            double speed_scale = 1.0) {
   // Six ligaments pull the body's points ±1 cm along each axis outward to skull anchors ±4 cm
   // along the same axis (slightly off-axis, different stiffnesses): a stable pretensioned rig.
   const Vector3d p0(0.001, -0.002, 0.0015);
@@ -310,10 +311,28 @@ double integrateEnergyDrift(bool with_gravity, double toe_strain, double duratio
       ++index;
     }
   }
+  if (with_wrap) {
+    // A seventh ligament from a skull point over a skull cylinder (axis along x) to the body:
+    // both ends 9 mm from the axis, the straight line through it, so the cable wraps ~84°.
+    const Vector3d center(0.001, -0.014, 0.0115), body_point(0, -0.003, 0.01);
+    model::Ligament ligament = makeLigament("wrapped", {{0, center - Vector3d(0, 0.009, 0)}, {1, body_point}}, 150, 0.0);
+    ligament.has_wrap_cylinder = true;
+    ligament.wrap_cylinder.body = 0;
+    ligament.wrap_cylinder.p_B_center_m = center;
+    ligament.wrap_cylinder.axis_B = Vector3d::UnitX();
+    ligament.wrap_cylinder.radius_m = 0.006;
+    // Rest length 0.8 × the initial wrapped length (approximately: the body point starts
+    // ±1 mm off the symmetric position; the ligament only needs to stay taut).
+    ligament.rest_length_m = 0.8 * (2 * std::sqrt(0.009 * 0.009 - 0.006 * 0.006) +
+                                    0.006 * (M_PI - 2 * std::acos(0.006 / 0.009)));
+    model.ligaments.push_back(ligament);
+    ++index;
+  }
   for (int i = 0; i < index; ++i) ligaments.emplace_back(rig.forces, rig.cables, model, i, rig.bodies);
   SimTK::State state = rig.system.realizeTopology();
   rig.mandible.setQToFitTranslation(state, toVec3(p0));
-  rig.mandible.setUToFitVelocity(state, SimTK::SpatialVec(SimTK::Vec3(3, 2, -4), SimTK::Vec3(0.3, -0.2, 0.1)));
+  rig.mandible.setUToFitVelocity(
+      state, speed_scale * SimTK::SpatialVec(SimTK::Vec3(3, 2, -4), SimTK::Vec3(0.3, -0.2, 0.1)));
   rig.system.realize(state, SimTK::Stage::Velocity);
   const double e0 = rig.system.calcEnergy(state);
   SimTK::RungeKuttaMersonIntegrator integrator(rig.system);
@@ -344,6 +363,13 @@ double integrateEnergyDrift(bool with_gravity, double toe_strain, double duratio
 
 TEST(CableLigament, FreeBodyOnTautLigamentsConservesEnergy) {
   EXPECT_LT(integrateEnergyDrift(false, 0.0, 1.0), 1e-6);
+}
+
+TEST(CableLigament, FreeBodyWithADeeplyWrappedLigamentConservesEnergy) {
+  // Measured 7.9e-8 over 1 s. (With a ~10° arc instead, Simbody's path Newton stalls and the
+  // energy jumps by 1e-3: see cable_ligament.h.) Slower speeds keep the arc deep.
+  SilenceStdout quiet;
+  EXPECT_LT(integrateEnergyDrift(true, 0.0, 1.0, true, 0.3), 1e-6);
 }
 
 TEST(CableLigament, FreeBodyOnTautToeRegionLigamentsUnderGravityConservesEnergy) {

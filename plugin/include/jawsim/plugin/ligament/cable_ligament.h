@@ -13,28 +13,34 @@
 /// Simbody the 2-D tangent points and the arc's middle as contact-point hints and near point,
 /// so the path initialises on that side.
 ///
-/// Lift-off (measured with the Debian Simbody 3.7 library; tests/plugin/ligament): Simbody's
-/// CablePath keeps a surface obstacle active whatever the geometry. When the straight line
-/// between the cylinder's neighbours clears the cylinder, it does NOT lift off: it follows a
-/// "flipped" geodesic whose length counts negatively, so the reported length exceeds the
-/// straight length (by 3 % when the line clears the axis by 1.5 R in the tested set-up), and
-/// its continuation breaks down when the line comes back onto the cylinder. Its own lift-off
-/// event (a witness on that geodesic length) disables the obstacle for good, never touches
-/// down again, and leaves a State whose cache is out of date. So this class supports only
-/// ligaments that stay wrapped:
-///  - the constructor refuses (InputError) a cylinder that the initial straight path misses,
-///    or a neighbour point inside the cylinder;
-///  - every evaluation (force, length, tension, energy) checks the wrap clearance
-///    R − (offset of the straight neighbour-to-neighbour line toward the wrap side) and throws
-///    InputError naming the ligament once it is below −1e-6·R (lifted off). Place the cylinder
-///    so that the ligament stays on it over the whole motion.
-/// Also measured: the 3.7 library prints its path-solver iterations to std::cout at every
-/// Position realization of a path with a surface obstacle (and a line per path in
-/// realizeTopology); paths with via points only stay quiet after topology.
-///
-/// The path found depends on history: Simbody starts each path solve from the previous
-/// solution held in the State (continuation), so a realization after a large jump in q may
-/// converge to another geodesic. Integrators take small steps, which is what it is built for.
+/// Measured behaviour of the Debian Simbody 3.7 CablePath over a cylinder
+/// (tests/plugin/ligament/test_cable_ligament.cpp; keep this list true):
+///  - Accuracy: the path errors converge to ~1e-11, the length agrees with the closed form
+///    (two tangents and a helix, cylinder_wrap_geometry.h) to ~6e-7 of the length for wrap arcs
+///    of tens of degrees, and to ~1e-5 when the arc is short (line within R/10 of lift-off).
+///  - Short arcs are fragile in dynamics: with a ~10° arc the path Newton "stalls" (path error
+///    2e-3 left), the energy of a conservative rig jumps by 1e-3, and the run is ~150 times
+///    slower. A deep wrap (~80°) conserves energy to 8e-8 over 1 s at RKM 1e-9. Place
+///    wrap cylinders so the arc stays well away from zero.
+///  - No lift-off: Simbody keeps a surface obstacle active whatever the geometry. When the
+///    straight line between the cylinder's neighbours clears the cylinder, it follows a
+///    "flipped" geodesic whose length counts negatively, so the reported length exceeds the
+///    straight length (by 3 % when the line clears the axis by 1.5 R), and its continuation
+///    breaks down when the line comes back onto the cylinder (lengths of 1 % of the true one).
+///    Its own lift-off event (a witness on that geodesic length) disables the obstacle for
+///    good, never touches down again, and leaves a State whose cache is out of date.
+///    This class therefore supports only ligaments that stay wrapped:
+///      - the constructor refuses (InputError) a cylinder that the initial straight path
+///        misses, or a neighbour point inside the cylinder;
+///      - every evaluation (force, length, tension, energy) checks the wrap clearance
+///        R − (offset of the straight neighbour-to-neighbour line toward the wrap side) and
+///        throws InputError naming the ligament once it is below −1e-6·R (lifted off).
+///  - Output: the library prints its path-solver iterations to std::cout at every Position
+///    realization of a path with a surface obstacle (several lines each), and a block per path
+///    in realizeTopology; paths with via points only are quiet after topology.
+///  - History: Simbody starts each path solve from the previous solution held in the State
+///    (continuation), so a realization after a large jump in q may find another geodesic.
+/// Paths with via points only are exact (sum of the segment lengths) and conserve energy.
 
 #include <string>
 #include <vector>
