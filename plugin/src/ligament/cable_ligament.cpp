@@ -4,7 +4,6 @@
 #include <limits>
 #include <sstream>
 
-#include <Eigen/Geometry>
 
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/plugin/ligament/cylinder_wrap_geometry.h"

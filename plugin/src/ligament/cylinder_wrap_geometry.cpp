@@ -4,7 +4,6 @@
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Geometry>
 
 #include "jawsim/fem_disk/core/error.h"
 

@@ -45,7 +45,9 @@ class BitePlaneContact : public SimTK::Force::Custom {
   BitePlaneContact(SimTK::GeneralForceSubsystem& forces, const model::JawModel& model, int index,
                    const std::vector<SimTK::MobilizedBody>& mobilized_bodies);
 
+  /// The model bite plane's name.
   const std::string& getName() const;
+  /// The Hunt–Crossley penalty law of the contact.
   const PenaltyLaw& getLaw() const;
 
   /// Penetration δ [m] (negative while the point is clear); state realized to Position.

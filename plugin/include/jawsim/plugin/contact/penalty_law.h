@@ -37,6 +37,7 @@ class PenaltyLaw {
   /// V(δ) = k·δ^(e+1)/(e+1) for δ > 0, else 0 [J].
   double calcPotentialEnergy(double penetration_m) const;
 
+  /// k, e and c as given.
   const model::PenaltyLaw& getParameters() const { return parameters_; }
 
  private:

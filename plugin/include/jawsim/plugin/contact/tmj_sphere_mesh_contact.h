@@ -75,7 +75,9 @@ class TmjSphereMeshContact : public SimTK::Force::Custom {
   TmjSphereMeshContact(SimTK::GeneralForceSubsystem& forces, const model::JawModel& model,
                        int index, const std::vector<SimTK::MobilizedBody>& mobilized_bodies);
 
+  /// The model TMJ contact's name.
   const std::string& getName() const;
+  /// The Hunt–Crossley penalty law of the contact.
   const PenaltyLaw& getLaw() const;
 
   /// The geometry (cached at Position stage); state realized to Position.

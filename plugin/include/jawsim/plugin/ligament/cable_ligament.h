@@ -70,9 +70,13 @@ class CableLigament : public SimTK::Force::Custom {
                 const model::JawModel& model, int ligament_index,
                 const std::vector<SimTK::MobilizedBody>& mobilized_bodies);
 
+  /// The model ligament's name.
   const std::string& getName() const;
+  /// The tension law (stiffness, rest length, damping, toe strain).
   const LigamentLaw& getLaw() const;
+  /// The Simbody cable path the ligament follows (for visualisation and diagnostics).
   const SimTK::CablePath& getCablePath() const;
+  /// Whether the path goes over a wrap cylinder.
   bool hasWrapCylinder() const;
   /// Index i of the segment (points[i], points[i+1]) the cylinder sits in; −1 without one.
   int getWrapSegment() const;

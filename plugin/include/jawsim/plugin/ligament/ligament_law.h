@@ -56,10 +56,10 @@ class LigamentLaw {
   /// Elastic potential energy V(l) = ∫_{l0}^{l} Fe dl [J]; 0 while slack.
   double calcPotentialEnergy(double length_m) const;
 
-  double getStiffness() const { return stiffness_N_per_m_; }
-  double getRestLength() const { return rest_length_m_; }
-  double getDamping() const { return damping_Ns_per_m_; }
-  double getToeStrain() const { return toe_strain_; }
+  double getStiffness() const { return stiffness_N_per_m_; }   ///< k [N/m]
+  double getRestLength() const { return rest_length_m_; }      ///< l0 [m]
+  double getDamping() const { return damping_Ns_per_m_; }      ///< c [N·s/m]
+  double getToeStrain() const { return toe_strain_; }          ///< ε_t (0: linear)
   /// Δt = ε_t·l0 [m], the stretch at the end of the toe region (0 for a linear law).
   double getToeStretch() const { return toe_stretch_m_; }
 
