@@ -278,7 +278,7 @@ int runFem(const std::vector<std::string>& args, std::ostream& out) {
   return kExitOk;
 }
 
-int runRun(const std::vector<std::string>& args, std::ostream& out) {
+int runRun(const std::vector<std::string>& args, std::ostream& out, Terminal terminal) {
   const ParsedArgs parsed = parseArgs(args, "run", {"--out", "--model"}, {"--quiet", "--strict"});
   if (parsed.help) {
     out << kRunUsage;
@@ -292,7 +292,7 @@ int runRun(const std::vector<std::string>& args, std::ostream& out) {
   options.strict_model = parsed.flag("--strict");
   if (!parsed.flag("--quiet")) {
     options.progress = &out;
-    options.interactive_progress = output::ProgressReporter::isTerminal(out);
+    options.interactive_progress = terminal.out_is_terminal;
   }
   const run::RunResult result = run::runScenario(scenario, options);
   out << result.summary.dump(2) << "\n" << "results: " << options.out_dir.string() << "\n";
@@ -381,7 +381,8 @@ std::string usageText() {
          "(validate: an invalid model), 2 input or usage error. See docs/cli.md.\n";
 }
 
-int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+           Terminal terminal) {
   const std::string prefix = "jawsim: error: ";
   try {
     if (args.empty()) {
@@ -400,7 +401,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     }
     if (command == "mesh") return runMesh(rest, out);
     if (command == "fem") return runFem(rest, out);
-    if (command == "run") return runRun(rest, out);
+    if (command == "run") return runRun(rest, out, terminal);
     if (command == "validate") return runValidate(rest, out, err);
     if (command == "convert") return runConvert(rest, out);
     err << prefix << "unknown command '" << command << "'. Run 'jawsim --help' for the commands.\n";

@@ -100,12 +100,19 @@ void BackwardEulerStepper::updateJacobian(const SimTK::Vector& u, const SimTK::V
 bool BackwardEulerStepper::tryStep(double h) {
   // A trial state can be so far off (a huge Newton update) that Simbody refuses to realize it,
   // e.g. a non-finite inertia in G; that is a failed step to be cut, like a non-finite force.
+  bool accepted = false;
   try {
-    return tryNewton(h);
-  } catch (const std::exception& e) {
-    jacobian_valid_ = false;
-    return false;
+    accepted = tryNewton(h);
+  } catch (const std::exception&) {
+    accepted = false;
   }
+  if (!accepted) {
+    // Wild iterates may have left discrete variables of the trial state (a cable path's
+    // continuation data) in a bad state: start the retry from a fresh copy of the last step.
+    trial_ = state_;
+    jacobian_valid_ = false;
+  }
+  return accepted;
 }
 
 double BackwardEulerStepper::calcResidual(const SimTK::Vector& u, const SimTK::Vector& z, double h,

@@ -1,22 +1,13 @@
 #include "jawsim/plugin/output/progress_reporter.h"
 
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
-#include <iostream>
 
 namespace jawsim::plugin::output {
 
 ProgressReporter::ProgressReporter(std::ostream* out, double total_s, bool interactive)
     : out_(out), total_s_(total_s), interactive_(interactive),
       start_(std::chrono::steady_clock::now()), last_draw_(start_) {}
-
-bool ProgressReporter::isTerminal(const std::ostream& stream) {
-  if (&stream == &std::cout) return ::isatty(STDOUT_FILENO) == 1;
-  if (&stream == &std::cerr) return ::isatty(STDERR_FILENO) == 1;
-  return false;
-}
 
 std::string formatDuration(double seconds) {
   char text[64];

@@ -61,9 +61,9 @@ RunRecorder::RunRecorder(const system::JawSystem& system, RecordedTables tables)
   contact_.column_labels.push_back("bite_force_N");
 }
 
-void RunRecorder::record(const SimTK::State& state) {
+void RunRecorder::record(const SimTK::State& state, double time_s) {
   const model::JawModel& model = system_.getModel();
-  const double t = state.getTime();
+  const double t = time_s;
 
   std::vector<double> row;
   const SimTK::Transform& X_GM = system_.getMobilizedBody(model.mandible).getBodyTransform(state);

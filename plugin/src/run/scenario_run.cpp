@@ -267,14 +267,18 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
                                       options.interactive_progress);
     const double sample_dt = 1.0 / scenario.outputs.sampling_hz;
     const long long samples = static_cast<long long>(std::llround(scenario.duration_s / sample_dt));
-    auto record = [&](const SimTK::State& s) {
+    auto record = [&](const SimTK::State& s, double time_s) {
       jaw.getSystem().realize(s, SimTK::Stage::Acceleration);
-      recorder.record(s);
+      recorder.record(s, time_s);
     };
-    record(advancer->getState());
+    record(advancer->getState(), 0.0);
     try {
       for (long long k = 1; k <= samples; ++k) {
-        advancer->stepTo(std::min(scenario.duration_s, static_cast<double>(k) * sample_dt));
+        // k / f rather than k·(1/f): 0.235, not 0.23500000000000001, in the tables (the
+        // state's own time carries the round-off of the steps that summed to it).
+        const double t_sample =
+            std::min(scenario.duration_s, static_cast<double>(k) / scenario.outputs.sampling_hz);
+        advancer->stepTo(t_sample);
         const SimTK::State& s = advancer->getState();
         for (int i = 0; i < s.getNQ(); ++i) {
           if (!std::isfinite(s.getQ()[i])) {
@@ -283,8 +287,8 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
                                      " s (try a smaller step or a tighter accuracy)");
           }
         }
-        record(s);
-        progress.update(s.getTime());
+        record(s, t_sample);
+        progress.update(t_sample);
       }
     } catch (const std::exception& e) {
       failure = e.what();

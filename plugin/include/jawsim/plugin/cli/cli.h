@@ -17,9 +17,15 @@ inline constexpr int kExitOk = 0;
 inline constexpr int kExitRuntimeFailure = 1;
 inline constexpr int kExitInputError = 2;
 
+/// What the caller knows of the console that `out` writes to.
+struct Terminal {
+  bool out_is_terminal = false;   ///< draw progress bars in place instead of printing lines
+};
+
 /// Runs the command line `args` (without the program name), printing to `out` and `err`.
 /// Returns the exit code; never throws.
-int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err);
+int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream& err,
+           Terminal terminal = {});
 
 /// The top-level help text (lists every subcommand).
 std::string usageText();

@@ -20,9 +20,6 @@ class ProgressReporter {
   /// Ends the bar (a newline on a terminal).
   void finish();
 
-  /// Whether `stream` is a terminal (std::cout or std::cerr attached to a tty).
-  static bool isTerminal(const std::ostream& stream);
-
  private:
   std::ostream* out_;
   double total_s_;

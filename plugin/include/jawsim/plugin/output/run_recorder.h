@@ -31,8 +31,9 @@ class RunRecorder {
   RunRecorder(const system::JawSystem& system, RecordedTables tables);
 
   /// Appends one row to every table from `state`, realized to Acceleration (so that the
-  /// excitations and forces are current). Updates the extremes.
-  void record(const SimTK::State& state);
+  /// excitations and forces are current), labelled `time_s` (the sample's nominal time, which
+  /// the state's time matches up to the round-off of summed steps). Updates the extremes.
+  void record(const SimTK::State& state, double time_s);
 
   /// Writes the enabled tables into `dir` atomically (each to a temporary name, renamed when
   /// complete).
