@@ -58,43 +58,58 @@ void BackwardEulerStepper::evaluate(const SimTK::Vector& u, const SimTK::Vector&
   ++stats_.realizations;
 }
 
-void BackwardEulerStepper::updateJacobian(const SimTK::Vector& u, const SimTK::Vector& z,
-                                          double h) {
+void BackwardEulerStepper::updateJacobian(const SimTK::Vector& u, const SimTK::Vector& z, double h,
+                                          const Eigen::VectorXd& r_u, const Eigen::VectorXd& r_z) {
   const int nu = u.size();
   const int nz = z.size();
-  evaluate(u, z, h);
-  const SimTK::Vector udot0 = trial_.getUDot();
-  const SimTK::Vector zdot0 = trial_.getZDot();
+  Eigen::VectorXd r_u_plus, r_z_plus;
   jacobian_.resize(nu, nu);
   SimTK::Vector u_plus = u;
   for (int j = 0; j < nu; ++j) {
     const double du = 1e-7 * std::max(1.0, std::abs(u[j]));
     u_plus[j] = u[j] + du;
-    evaluate(u_plus, z, h);
-    // r_u = u − u_n − h·u̇  ⇒  ∂r_u/∂u_j = e_j − h·∂u̇/∂u_j.
-    for (int i = 0; i < nu; ++i) {
-      jacobian_(i, j) = (i == j ? 1.0 : 0.0) - h * (trial_.getUDot()[i] - udot0[i]) / du;
-    }
+    calcResidual(u_plus, z, h, &r_u_plus, &r_z_plus);
+    jacobian_.col(j) = (r_u_plus - r_u) / du;
     u_plus[j] = u[j];
   }
+  // ż_i depends on z_i alone for activations, so one evaluation with every z perturbed gives
+  // the diagonal of ∂r_z/∂z.
   z_diagonal_.resize(nz);
   if (nz > 0) {
     SimTK::Vector z_plus = z;
-    SimTK::Vector dz(nz);
+    Eigen::VectorXd dz(nz);
     for (int i = 0; i < nz; ++i) {
       dz[i] = 1e-7 * std::max(1.0, std::abs(z[i]));
       z_plus[i] += dz[i];
     }
-    evaluate(u, z_plus, h);
+    calcResidual(u, z_plus, h, &r_u_plus, &r_z_plus);
     for (int i = 0; i < nz; ++i) {
-      z_diagonal_[i] = 1.0 - h * (trial_.getZDot()[i] - zdot0[i]) / dz[i];
+      z_diagonal_[i] = (r_z_plus[i] - r_z[i]) / dz[i];
       if (!(std::abs(z_diagonal_[i]) > 1e-12)) z_diagonal_[i] = 1.0;
     }
   }
+  trial_is_iterate_ = false;  // the trial now holds the last perturbed state
   jacobian_lu_.compute(jacobian_);
   jacobian_h_ = h;
   jacobian_valid_ = true;
   ++stats_.jacobian_updates;
+}
+
+double BackwardEulerStepper::calcResidual(const SimTK::Vector& u, const SimTK::Vector& z, double h,
+                                          Eigen::VectorXd* r_u, Eigen::VectorXd* r_z) {
+  evaluate(u, z, h);
+  const SimTK::Vector& udot = trial_.getUDot();
+  const SimTK::Vector& zdot = trial_.getZDot();
+  r_u->resize(u.size());
+  r_z->resize(z.size());
+  double norm = 0;
+  for (int i = 0; i < u.size(); ++i) {
+    (*r_u)[i] = u[i] - state_.getU()[i] - h * udot[i];
+    norm = std::max(norm, std::abs((*r_u)[i]));
+  }
+  for (int i = 0; i < z.size(); ++i) (*r_z)[i] = z[i] - state_.getZ()[i] - h * zdot[i];
+  trial_is_iterate_ = true;
+  return std::isfinite(norm) && allFinite(zdot) ? norm : std::numeric_limits<double>::infinity();
 }
 
 bool BackwardEulerStepper::tryStep(double h) {
@@ -115,22 +130,6 @@ bool BackwardEulerStepper::tryStep(double h) {
   return accepted;
 }
 
-double BackwardEulerStepper::calcResidual(const SimTK::Vector& u, const SimTK::Vector& z, double h,
-                                          Eigen::VectorXd* r_u, Eigen::VectorXd* r_z) {
-  evaluate(u, z, h);
-  const SimTK::Vector& udot = trial_.getUDot();
-  const SimTK::Vector& zdot = trial_.getZDot();
-  r_u->resize(u.size());
-  r_z->resize(z.size());
-  double norm = 0;
-  for (int i = 0; i < u.size(); ++i) {
-    (*r_u)[i] = u[i] - state_.getU()[i] - h * udot[i];
-    norm = std::max(norm, std::abs((*r_u)[i]));
-  }
-  for (int i = 0; i < z.size(); ++i) (*r_z)[i] = z[i] - state_.getZ()[i] - h * zdot[i];
-  return std::isfinite(norm) && allFinite(zdot) ? norm : std::numeric_limits<double>::infinity();
-}
-
 bool BackwardEulerStepper::tryNewton(double h) {
   const int nu = state_.getNU();
   const int nz = state_.getNZ();
@@ -142,7 +141,7 @@ bool BackwardEulerStepper::tryNewton(double h) {
   if (!std::isfinite(residual)) return false;
   bool fresh_jacobian = false;
   if (!jacobian_valid_ || jacobian_h_ != h) {
-    updateJacobian(u, z, h);
+    updateJacobian(u, z, h, r_u, r_z);
     fresh_jacobian = true;
   }
   SimTK::Vector trial_u(nu), trial_z(nz);
@@ -156,16 +155,19 @@ bool BackwardEulerStepper::tryNewton(double h) {
     if (!std::isfinite(max_du) || !std::isfinite(max_dz)) return false;
     for (int i = 0; i < nu; ++i) trial_u[i] = u[i] + du[i];
     for (int i = 0; i < nz; ++i) trial_z[i] = z[i] + dz[i];
+    // Converged when the next update is below the tolerance: the current iterate, already
+    // realized, is then within the tolerance of the solution and is accepted as it is.
     if (max_du <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial_u) &&
         max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial_z)) {
-      return acceptStep(trial_u, trial_z, h, iteration);
+      if (!trial_is_iterate_) calcResidual(u, z, h, &trial_r_u, &trial_r_z);
+      return acceptTrial(iteration);
     }
     // Newton with a stale Jacobian (a contact made since it was formed) can run away: when the
     // residual does not fall, form the Jacobian afresh at the current iterate and redo the
     // update; with a fresh one, halve the update until the residual falls.
     double trial_residual = calcResidual(trial_u, trial_z, h, &trial_r_u, &trial_r_z);
     if (!(trial_residual < residual) && !fresh_jacobian) {
-      updateJacobian(u, z, h);
+      updateJacobian(u, z, h, r_u, r_z);
       fresh_jacobian = true;
       continue;
     }
@@ -187,15 +189,16 @@ bool BackwardEulerStepper::tryNewton(double h) {
   return false;
 }
 
-bool BackwardEulerStepper::acceptStep(const SimTK::Vector& u, const SimTK::Vector& z, double h,
-                                      int iterations) {
-  // The accepted state: discrete variables that Simbody updates once per step (such as a cable
-  // path's continuation data) are advanced before its final realization.
-  setTrial(u, z, h);
-  trial_.autoUpdateDiscreteVariables();
-  system_.realize(trial_, SimTK::Stage::Acceleration);
-  ++stats_.realizations;
+bool BackwardEulerStepper::acceptTrial(int iterations) {
   if (!allFinite(trial_.getUDot()) || !allFinite(trial_.getZDot())) return false;
+  // Discrete variables that Simbody updates once per step (a cable path's continuation data)
+  // are advanced now; only when there are such variables is the state realized again.
+  trial_.autoUpdateDiscreteVariables();
+  if (trial_.getSystemStage() < SimTK::Stage::Acceleration) {
+    system_.realize(trial_, SimTK::Stage::Acceleration);
+    ++stats_.realizations;
+    if (!allFinite(trial_.getUDot()) || !allFinite(trial_.getZDot())) return false;
+  }
   // A move keeps the realized cache (a copy would drop it). The old state becomes the next
   // trial, whose q, u, z and t are all overwritten before use; its discrete variables are one
   // step old, which only matters for hints such as a cable's continuation data.

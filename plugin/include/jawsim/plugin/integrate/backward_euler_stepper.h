@@ -60,15 +60,18 @@ class BackwardEulerStepper {
   /// or +∞ when anything is non-finite.
   double calcResidual(const SimTK::Vector& u, const SimTK::Vector& z, double h,
                       Eigen::VectorXd* r_u, Eigen::VectorXd* r_z);
-  /// Makes (u, z) the state at t_n + h.
-  bool acceptStep(const SimTK::Vector& u, const SimTK::Vector& z, double h, int iterations);
+  /// Makes the (realized) trial the state at t_n + h.
+  bool acceptTrial(int iterations);
   /// A step of h, cut into halves (recursively) while a part fails.
   void advance(double h);
   /// Sets t_n + h, q = q_n + h N(q_n) u (quaternions normalised), u and z into trial_.
   void setTrial(const SimTK::Vector& u, const SimTK::Vector& z, double h);
   /// setTrial, then realizes trial_ to Acceleration.
   void evaluate(const SimTK::Vector& u, const SimTK::Vector& z, double h);
-  void updateJacobian(const SimTK::Vector& u, const SimTK::Vector& z, double h);
+  /// Forms ∂r_u/∂u and the diagonal of ∂r_z/∂z at (u, z) by forward differences from the
+  /// residuals r_u, r_z already evaluated there.
+  void updateJacobian(const SimTK::Vector& u, const SimTK::Vector& z, double h,
+                      const Eigen::VectorXd& r_u, const Eigen::VectorXd& r_z);
 
   const SimTK::MultibodySystem& system_;
   BackwardEulerSettings settings_;
@@ -80,6 +83,7 @@ class BackwardEulerStepper {
   Eigen::VectorXd z_diagonal_;  ///< 1 − h ∂ż_i/∂z_i, [nz]
   double jacobian_h_ = 0;       ///< the step the Jacobian was formed for
   bool jacobian_valid_ = false;
+  bool trial_is_iterate_ = false; ///< trial_ is realized at the current Newton iterate
   BackwardEulerStats stats_;
 };
 
