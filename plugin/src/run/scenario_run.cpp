@@ -126,7 +126,11 @@ class SimbodyAdvancer final : public Advancer {
       : integrator_(integrate::makeSimbodyIntegrator(system, name, accuracy, max_step_s)) {}
   void initialize(const SimTK::State& state) override { integrator_->initialize(state); }
   void stepTo(double time_s) override {
-    integrator_->stepTo(time_s);
+    // stepTo also returns at the start of a continuous interval and at events, before the
+    // requested time.
+    while (integrator_->getTime() < time_s && !integrator_->isSimulationOver()) {
+      integrator_->stepTo(time_s);
+    }
     if (integrator_->isSimulationOver() &&
         integrator_->getTerminationReason() != SimTK::Integrator::ReachedFinalTime) {
       throw std::runtime_error("the integrator stopped at t = " +

@@ -6,6 +6,7 @@
 
 #include <cmath>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 #include "jawsim/plugin/integrate/backward_euler_stepper.h"
@@ -16,6 +17,12 @@ namespace {
 
 using jawsim::plugin::model::JawModel;
 using jawsim::plugin::system::JawSystem;
+
+/// Integrates to `t`: Simbody's stepTo also returns early, at the start of the continuous
+/// interval and at events.
+void advanceTo(SimTK::Integrator& integrator, double t) {
+  while (integrator.getTime() < t) integrator.stepTo(t);
+}
 
 std::shared_ptr<const jawsim::plugin::muscle::ExcitationSource> noExcitation(const JawModel& model) {
   return std::make_shared<jawsim::plugin::muscle::ConstantExcitation>(
@@ -31,7 +38,7 @@ TEST(JawSystem, AMandibleWithNoForcesFallsAsHalfGTSquared) {
   const SimTK::MobilizedBody& mandible = jaw.getMobilizedBody(model->mandible);
   const SimTK::Vec3 com_0 = mandible.findMassCenterLocationInGround(integrator.getState());
   for (double t : {0.1, 0.3, 0.5}) {
-    integrator.stepTo(t);
+    advanceTo(integrator, t);
     const SimTK::Vec3 com = mandible.findMassCenterLocationInGround(integrator.getState());
     EXPECT_NEAR(com[2] - com_0[2], -0.5 * 9.81 * t * t, 1e-10) << "t = " << t;
     EXPECT_NEAR(com[0] - com_0[0], 0, 1e-12);
@@ -73,7 +80,7 @@ TEST(JawSystem, ConservesEnergyOfAMandibleOnSpringsWithoutDamping) {
   JawSystem jaw(model, noExcitation(*model));
   SimTK::State state = jaw.makeInitialState();
   // Start moving, so every spring and the rotation take part.
-  jaw.getMobilizedBody(model->mandible).setUToFitVelocity(state, SimTK::Vec3(0.05, -0.02, 0.1));
+  jaw.getMobilizedBody(model->mandible).setUToFitLinearVelocity(state, SimTK::Vec3(0.05, -0.02, 0.1));
   jaw.getMobilizedBody(model->mandible).setUToFitAngularVelocity(state, SimTK::Vec3(1, -2, 0.5));
   SimTK::RungeKuttaMersonIntegrator integrator(jaw.getSystem());
   integrator.setAccuracy(1e-10);
@@ -83,7 +90,7 @@ TEST(JawSystem, ConservesEnergyOfAMandibleOnSpringsWithoutDamping) {
   const double kinetic_0 = jaw.getSystem().calcKineticEnergy(integrator.getState());
   double max_relative_error = 0, min_tension = 1e9;
   for (int k = 1; k <= 100; ++k) {
-    integrator.stepTo(0.01 * k);
+    advanceTo(integrator, 0.01 * k);
     const SimTK::State& s = integrator.getState();
     jaw.getSystem().realize(s, SimTK::Stage::Dynamics);
     max_relative_error =
@@ -109,7 +116,7 @@ TEST(JawSystem, BackwardEulerAndRungeKuttaAgreeOnAMandibleOnSpringsToFirstOrder)
   SimTK::RungeKuttaMersonIntegrator reference(jaw.getSystem());
   reference.setAccuracy(1e-10);
   reference.initialize(jaw.makeInitialState());
-  reference.stepTo(0.2);
+  advanceTo(reference, 0.2);
   const SimTK::Vec3 p_exact = mandible.getBodyOriginLocation(reference.getState());
 
   double errors[2];
