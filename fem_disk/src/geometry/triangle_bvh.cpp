@@ -316,4 +316,44 @@ TriangleBvh::ClosestPoint TriangleBvh::findClosestPoint(const Eigen::Vector3d& q
   return result;
 }
 
+void TriangleBvh::findTrianglesWithin(const Eigen::Vector3d& query, double radius,
+                                      std::vector<int>* triangles) const {
+  JAWSIM_THROW_UNLESS(query.allFinite(), "TriangleBvh::findTrianglesWithin",
+                      "the query point is not finite", "pass a point with finite coordinates");
+  JAWSIM_THROW_UNLESS(radius >= 0.0, "TriangleBvh::findTrianglesWithin", "radius is negative or NaN",
+                      "pass a radius ≥ 0 (+∞ returns every triangle)");
+  JAWSIM_THROW_UNLESS(triangles != nullptr, "TriangleBvh::findTrianglesWithin",
+                      "the output vector is null", "pass the address of a std::vector<int>");
+  triangles->clear();
+  const double radius_squared = radius * radius;
+  // The bound is fixed, so the visiting order does not matter: a plain depth-first walk with
+  // the same fixed-size stack as findClosestPoint (one pending subtree per level at most).
+  std::array<int, kMaxDepth> stack;
+  int stack_size = 0;
+  int node_index = calcBoxDistanceSquared(nodes_[0], query) <= radius_squared ? 0 : -1;
+  while (node_index >= 0) {
+    const Node& node = nodes_[static_cast<size_t>(node_index)];
+    node_index = -1;
+    if (node.count > 0) {
+      for (int leaf = node.first; leaf < node.first + node.count; ++leaf) {
+        const Corners& t = corners_[static_cast<size_t>(leaf)];
+        const TriangleClosestPoint candidate = calcClosestPointOnTriangle(query, t.a, t.b, t.c);
+        if ((query - candidate.point).squaredNorm() <= radius_squared) {
+          triangles->push_back(leaf_to_mesh_triangle_[static_cast<size_t>(leaf)]);
+        }
+      }
+    } else {
+      const int left = static_cast<int>(&node - nodes_.data()) + 1;
+      const int right = node.first;
+      const bool left_in = calcBoxDistanceSquared(nodes_[static_cast<size_t>(left)], query) <= radius_squared;
+      const bool right_in = calcBoxDistanceSquared(nodes_[static_cast<size_t>(right)], query) <= radius_squared;
+      if (left_in && right_in) stack[static_cast<size_t>(stack_size++)] = right;
+      if (left_in) node_index = left;
+      else if (right_in) node_index = right;
+    }
+    if (node_index < 0 && stack_size > 0) node_index = stack[static_cast<size_t>(--stack_size)];
+  }
+  std::sort(triangles->begin(), triangles->end());
+}
+
 }  // namespace jawsim::fem

@@ -1,11 +1,13 @@
 // TriangleBvh: the closest point it finds is the brute-force closest over all triangles, with
 // and without a hint, with max_distance, on smooth surfaces, triangle soups and degenerate
-// distributions.
+// distributions; findTrianglesWithin returns exactly the brute-force set of triangles within a
+// radius, in ascending order, without reallocating a vector that has capacity.
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 #include "fem_disk/geometry/surface_builders.h"
 #include "jawsim/fem_disk/core/error.h"
@@ -190,6 +192,67 @@ TEST(TriangleBvh, BadInputIsAnInputError) {
   EXPECT_THROW(bvh.findClosestPoint({0, 0, 0}, -2), InputError);
   EXPECT_THROW(bvh.findClosestPoint({0, 0, 0}, -1, -1.0), InputError);
   EXPECT_THROW(bvh.findClosestPoint({0, 0, 0}, -1, std::numeric_limits<double>::quiet_NaN()), InputError);
+}
+
+// Every triangle at distance ≤ radius from p, by brute force, in ascending order.
+std::vector<int> calcBruteForceWithin(const TriMesh& mesh, const Eigen::Vector3d& p, double radius) {
+  std::vector<int> within;
+  for (int t = 0; t < mesh.numTriangles(); ++t) {
+    const TriangleClosestPoint r =
+        calcClosestPointOnTriangle(p, mesh.vertices.col(mesh.triangles(0, t)), mesh.vertices.col(mesh.triangles(1, t)),
+                                   mesh.vertices.col(mesh.triangles(2, t)));
+    if ((p - r.point).squaredNorm() <= radius * radius) within.push_back(t);
+  }
+  return within;
+}
+
+TEST(TriangleBvh, FindTrianglesWithinMatchesBruteForce) {
+  std::mt19937 rng(17);
+  const TriMesh mesh = makeBumpySphere(4, rng);  // 5120 triangles
+  const TriangleBvh bvh(mesh);
+  std::uniform_real_distribution<double> radius_of(0.0, 0.6);
+  std::vector<int> found;
+  int total = 0, empty = 0;
+  for (int i = 0; i < 1500; ++i) {
+    const Eigen::Vector3d p = makeQuery(rng, i);
+    const double radius = radius_of(rng);
+    bvh.findTrianglesWithin(p, radius, &found);
+    const std::vector<int> expected = calcBruteForceWithin(mesh, p, radius);
+    ASSERT_EQ(found, expected) << "query " << p.transpose() << " radius " << radius;
+    total += static_cast<int>(found.size());
+    if (found.empty()) ++empty;
+  }
+  EXPECT_GT(total, 20000);  // many non-trivial answers …
+  EXPECT_GT(empty, 100);    // … and many empty ones (far queries)
+  // +∞ returns the whole mesh; radius 0 at a vertex returns the triangles sharing it.
+  bvh.findTrianglesWithin(Eigen::Vector3d(5, -3, 2), std::numeric_limits<double>::infinity(), &found);
+  EXPECT_EQ(static_cast<int>(found.size()), mesh.numTriangles());
+  const Eigen::Vector3d vertex = mesh.vertices.col(0);
+  bvh.findTrianglesWithin(vertex, 0.0, &found);
+  EXPECT_EQ(found, calcBruteForceWithin(mesh, vertex, 0.0));
+  EXPECT_EQ(found.size(), 5u);  // an icosahedron vertex: valence 5
+}
+
+TEST(TriangleBvh, FindTrianglesWithinOnATriangleSoupAndWithoutReallocation) {
+  std::mt19937 rng(23);
+  const TriMesh soup = test::makeTriangleSoup(2000, 0.2, rng);
+  const TriangleBvh bvh(soup);
+  std::uniform_real_distribution<double> unit(-0.5, 1.5);
+  std::vector<int> found;
+  found.reserve(static_cast<size_t>(soup.numTriangles()));
+  const int* const storage = found.data();
+  found.push_back(-7);  // stale content must be cleared
+  for (int i = 0; i < 500; ++i) {
+    const Eigen::Vector3d p(unit(rng), unit(rng), unit(rng));
+    const double radius = 0.3 * (unit(rng) + 0.5);
+    bvh.findTrianglesWithin(p, radius, &found);
+    ASSERT_EQ(found, calcBruteForceWithin(soup, p, radius)) << "query " << p.transpose();
+  }
+  EXPECT_EQ(found.data(), storage);  // the reserved storage was reused, never reallocated
+  EXPECT_THROW(bvh.findTrianglesWithin({0, 0, std::numeric_limits<double>::quiet_NaN()}, 1.0, &found), InputError);
+  EXPECT_THROW(bvh.findTrianglesWithin({0, 0, 0}, -1.0, &found), InputError);
+  EXPECT_THROW(bvh.findTrianglesWithin({0, 0, 0}, std::numeric_limits<double>::quiet_NaN(), &found), InputError);
+  EXPECT_THROW(bvh.findTrianglesWithin({0, 0, 0}, 1.0, nullptr), InputError);
 }
 
 }  // namespace

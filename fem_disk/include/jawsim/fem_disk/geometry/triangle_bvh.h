@@ -67,6 +67,18 @@ class TriangleBvh {
   ClosestPoint findClosestPoint(const Eigen::Vector3d& query, int hint_triangle = -1,
                                 double max_distance = std::numeric_limits<double>::infinity()) const;
 
+  /// Every triangle with some point at distance ≤ `radius` from `query` (mesh units): the
+  /// triangles a sphere of that radius touches or overlaps, e.g. the candidates of a distributed
+  /// (elastic-foundation-like) contact. Exact: the same box-distance pruning as
+  /// findClosestPoint with the fixed bound `radius`, then the exact point–triangle distance
+  /// (Ericson 2004, §5.1.5) of each triangle in a surviving leaf.
+  /// @param triangles cleared, then filled with the mesh indices of those triangles in
+  ///        ascending order (so the result does not depend on the tree's layout). Nothing is
+  ///        allocated when its capacity already suffices (keep one vector per caller and reuse
+  ///        it); at most numTriangles() entries.
+  /// @throws InputError if query is not finite, radius is NaN or negative, or triangles is null.
+  void findTrianglesWithin(const Eigen::Vector3d& query, double radius, std::vector<int>* triangles) const;
+
   int numTriangles() const { return static_cast<int>(leaf_to_mesh_triangle_.size()); }
   int numNodes() const { return static_cast<int>(nodes_.size()); }
   /// Number of node levels from the root (1 for a single leaf).
