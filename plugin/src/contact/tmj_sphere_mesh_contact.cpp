@@ -1,9 +1,7 @@
 #include "jawsim/plugin/contact/tmj_sphere_mesh_contact.h"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <utility>
 
 #include <Eigen/Geometry>
@@ -16,51 +14,53 @@ namespace {
 SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
 Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
-// Pseudo-normals (Bærentzen & Aanæs 2005) of every face, edge (per triangle corner pair) and
-// vertex: the sign of (p − x)·n at the closest point x is then right on every feature.
-struct PseudoNormals {
-  std::vector<Eigen::Vector3d> face;         // by triangle; zero for a degenerate one
-  std::vector<Eigen::Vector3d> edge;         // 3 per triangle: (0,1), (1,2), (2,0)
-  std::vector<Eigen::Vector3d> vertex;       // by vertex
+// The per-triangle data of the quadrature, computed once in the surface body frame.
+struct TriangleData {
+  Eigen::Matrix3Xd centroids_m;       // g_t
+  std::vector<double> areas_m2;       // A_t (0 for a degenerate triangle)
+  Eigen::Matrix3Xd normals;           // n_t, unit (0 for a degenerate triangle)
 };
 
-PseudoNormals calcPseudoNormals(const fem::TriMesh& mesh) {
+TriangleData calcTriangleData(const fem::TriMesh& mesh) {
   const int nt = mesh.numTriangles();
-  PseudoNormals normals;
-  normals.face.assign(nt, Eigen::Vector3d::Zero());
-  normals.edge.assign(3 * static_cast<size_t>(nt), Eigen::Vector3d::Zero());
-  normals.vertex.assign(mesh.numVertices(), Eigen::Vector3d::Zero());
-  std::map<std::pair<int, int>, Eigen::Vector3d> edge_sum;
+  TriangleData data;
+  data.centroids_m.resize(3, nt);
+  data.areas_m2.assign(static_cast<size_t>(nt), 0.0);
+  data.normals = Eigen::Matrix3Xd::Zero(3, nt);
   for (int t = 0; t < nt; ++t) {
-    const Eigen::Vector3i tri = mesh.triangles.col(t);
-    const Eigen::Vector3d n = (mesh.vertices.col(tri[1]) - mesh.vertices.col(tri[0]))
-                                  .cross(mesh.vertices.col(tri[2]) - mesh.vertices.col(tri[0]));
-    const double area2 = n.norm();
-    if (!(area2 > 0)) continue;  // degenerate: contributes nothing
-    normals.face[t] = n / area2;
-    for (int k = 0; k < 3; ++k) {
-      const int i = tri[k], j = tri[(k + 1) % 3], l = tri[(k + 2) % 3];
-      // (Eigen vectors default-construct uninitialised: start each sum at zero explicitly.)
-      edge_sum.try_emplace(std::minmax(i, j), Eigen::Vector3d::Zero()).first->second += normals.face[t];
-      const Eigen::Vector3d e1 = mesh.vertices.col(j) - mesh.vertices.col(i);
-      const Eigen::Vector3d e2 = mesh.vertices.col(l) - mesh.vertices.col(i);
-      const double angle = std::atan2(e1.cross(e2).norm(), e1.dot(e2));
-      normals.vertex[i] += angle * normals.face[t];
-    }
+    const Eigen::Vector3d a = mesh.vertices.col(mesh.triangles(0, t));
+    const Eigen::Vector3d b = mesh.vertices.col(mesh.triangles(1, t));
+    const Eigen::Vector3d c = mesh.vertices.col(mesh.triangles(2, t));
+    data.centroids_m.col(t) = (a + b + c) / 3.0;
+    const Eigen::Vector3d n = (b - a).cross(c - a);
+    const double twice_area = n.norm();
+    if (!(twice_area > 0)) continue;  // degenerate: no normal, no area, no contribution
+    data.areas_m2[static_cast<size_t>(t)] = twice_area / 2;
+    data.normals.col(t) = n / twice_area;
   }
-  for (int t = 0; t < nt; ++t) {
-    const Eigen::Vector3i tri = mesh.triangles.col(t);
-    for (int k = 0; k < 3; ++k) {
-      const auto sum = edge_sum.find(std::minmax(tri[k], tri[(k + 1) % 3]));
-      if (sum != edge_sum.end()) normals.edge[3 * static_cast<size_t>(t) + k] = sum->second;
-    }
-  }
-  return normals;
+  return data;
 }
 
 }  // namespace
 
 namespace internal {
+
+/// One triangle of the sum, at one configuration (surface body frame).
+struct TmjTriangleContact {
+  int triangle = -1;
+  double area_m2 = 0;
+  double penetration_m = 0;                          // δ_t > 0
+  Eigen::Vector3d u_B = Eigen::Vector3d::Zero();     // (C − g_t)/d_t
+};
+
+/// The Position-stage cache entry: the summary, the contributing triangles (for the velocity-
+/// dependent dissipation), and the BVH query's scratch vector (kept here, per state, so that
+/// the force element stays a pure function of the state and allocation-free once grown).
+struct TmjContactCache {
+  TmjContactGeometry geometry;
+  std::vector<TmjTriangleContact> contacts;
+  std::vector<int> candidates;
+};
 
 class TmjSphereMeshContactImpl : public SimTK::Force::Custom::Implementation {
  public:
@@ -76,111 +76,123 @@ class TmjSphereMeshContactImpl : public SimTK::Force::Custom::Implementation {
         radius_m_(radius_m),
         surface_body_(surface_body),
         bvh_(mesh_B),
-        normals_(calcPseudoNormals(mesh_B)),
-        triangles_(mesh_B.triangles) {}
+        triangles_(calcTriangleData(mesh_B)) {}
 
   const std::string& getName() const { return name_; }
   const PenaltyLaw& getLaw() const { return law_; }
 
   void realizeTopology(SimTK::State& state) const override {
-    geometry_index_ = forces_.allocateLazyCacheEntry(
-        state, SimTK::Stage::Position, new SimTK::Value<TmjContactGeometry>());
+    cache_index_ = forces_.allocateLazyCacheEntry(state, SimTK::Stage::Position,
+                                                  new SimTK::Value<TmjContactCache>());
   }
 
-  const TmjContactGeometry& getGeometry(const SimTK::State& state) const {
-    if (!forces_.isCacheValueRealized(state, geometry_index_)) {
-      SimTK::Value<TmjContactGeometry>::updDowncast(forces_.updCacheEntry(state, geometry_index_)) =
-          calcGeometry(state);
-      forces_.markCacheValueRealized(state, geometry_index_);
+  const TmjContactCache& getCache(const SimTK::State& state) const {
+    if (!forces_.isCacheValueRealized(state, cache_index_)) {
+      // Filled in place, so the vectors keep their capacity from one evaluation to the next.
+      updateCache(state,
+                  SimTK::Value<TmjContactCache>::updDowncast(forces_.updCacheEntry(state, cache_index_)));
+      forces_.markCacheValueRealized(state, cache_index_);
     }
-    return SimTK::Value<TmjContactGeometry>::downcast(forces_.getCacheEntry(state, geometry_index_));
+    return SimTK::Value<TmjContactCache>::downcast(forces_.getCacheEntry(state, cache_index_));
+  }
+
+  const TmjContactGeometry& getGeometry(const SimTK::State& state) const { return getCache(state).geometry; }
+
+  /// F in B [N], and the velocity of C relative to the surface body in B [m/s].
+  Eigen::Vector3d calcForceInB(const SimTK::State& state, const TmjContactCache& cache,
+                               Eigen::Vector3d* v_B_relative) const {
+    const SimTK::Vec3 v_G_center = mandible_.findStationVelocityInGround(state, p_M_center_);
+    const SimTK::Vec3 v_G_surface_at_center =
+        surface_body_.findStationVelocityInGround(state, toVec3(cache.geometry.p_B_center_m));
+    *v_B_relative = toEigen(~surface_body_.getBodyRotation(state) * (v_G_center - v_G_surface_at_center));
+    Eigen::Vector3d force_B = Eigen::Vector3d::Zero();
+    for (const TmjTriangleContact& c : cache.contacts) {
+      // δ̇_t = −d|C − g_t|/dt = −u_t·(v_C − v_S(g_t)) = −u_t·(v_C − v_S(C)).
+      const double rate = -c.u_B.dot(*v_B_relative);
+      force_B += (c.area_m2 * law_.calcForce(c.penetration_m, rate)) * c.u_B;
+    }
+    return force_B;
   }
 
   TmjContactKinematics calcKinematics(const SimTK::State& state) const {
+    const TmjContactCache& cache = getCache(state);
     TmjContactKinematics k;
-    k.geometry = getGeometry(state);
-    const TmjContactGeometry& g = k.geometry;
-    if (!g.in_contact) return k;
-    const SimTK::Transform& X_GS = surface_body_.getBodyTransform(state);
-    const SimTK::Vec3 u_G = X_GS.R() * toVec3(g.direction_B);
-    const SimTK::Vec3 p_G_center = mandible_.findStationLocationInGround(state, p_M_center_);
-    // δ̇ = −d(|C − x|)/dt = −u·(velocity of C relative to the surface body).
-    const SimTK::Vec3 v_G_center = mandible_.findStationVelocityInGround(state, p_M_center_);
-    const SimTK::Vec3 v_G_surface_at_center =
-        surface_body_.findStationVelocityInGround(state, toVec3(g.p_B_center_m));
-    k.penetration_rate_m_per_s = -SimTK::dot(u_G, v_G_center - v_G_surface_at_center);
-    k.normal_force_N = law_.calcForce(g.penetration_m, k.penetration_rate_m_per_s);
-    k.force_on_mandible_G_N = k.normal_force_N * u_G;
-    // Midway between x and the sphere's deepest point C − R·u.
-    k.p_G_contact_m = p_G_center - (radius_m_ - g.penetration_m / 2) * u_G;
+    k.geometry = cache.geometry;
+    if (!cache.geometry.in_contact) return k;
+    Eigen::Vector3d v_B_relative;
+    const Eigen::Vector3d force_B = calcForceInB(state, cache, &v_B_relative);
+    k.normal_force_N = force_B.norm();
+    if (k.normal_force_N > 0) k.geometry.direction_B = force_B / k.normal_force_N;
+    k.penetration_rate_m_per_s = -k.geometry.direction_B.dot(v_B_relative);
+    k.force_on_mandible_G_N = surface_body_.getBodyRotation(state) * toVec3(force_B);
+    k.p_G_contact_m = surface_body_.getBodyTransform(state) * toVec3(cache.geometry.p_B_center_m);
     return k;
   }
 
   SimTK::Vec3 calcContactPointInGround(const SimTK::State& state) const {
     const TmjContactGeometry& g = getGeometry(state);
     if (!g.in_contact) return SimTK::Vec3(0);
-    const Eigen::Vector3d p_B = g.p_B_closest_m - (g.penetration_m / 2) * g.direction_B;
-    return surface_body_.getBodyTransform(state) * toVec3(p_B);
+    return surface_body_.getBodyTransform(state) * toVec3(g.p_B_center_m);
   }
 
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& /*particle_forces*/,
                  SimTK::Vector& /*mobility_forces*/) const override {
-    if (!getGeometry(state).in_contact) return;
-    const TmjContactKinematics k = calcKinematics(state);
-    if (!(k.normal_force_N > 0)) return;
-    mandible_.applyForceToBodyPoint(state, mandible_.findStationAtGroundPoint(state, k.p_G_contact_m),
-                                    k.force_on_mandible_G_N, body_forces);
-    surface_body_.applyForceToBodyPoint(
-        state, surface_body_.findStationAtGroundPoint(state, k.p_G_contact_m),
-        -k.force_on_mandible_G_N, body_forces);
+    const TmjContactCache& cache = getCache(state);
+    if (!cache.geometry.in_contact) return;
+    Eigen::Vector3d v_B_relative;
+    const SimTK::Vec3 force_G =
+        surface_body_.getBodyRotation(state) * toVec3(calcForceInB(state, cache, &v_B_relative));
+    // Both at C: on the mandible its station, on the surface body the material point there.
+    mandible_.applyForceToBodyPoint(state, p_M_center_, force_G, body_forces);
+    surface_body_.applyForceToBodyPoint(state, toVec3(cache.geometry.p_B_center_m), -force_G, body_forces);
   }
 
   SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override {
-    const TmjContactGeometry& g = getGeometry(state);
-    return g.in_contact ? law_.calcPotentialEnergy(g.penetration_m) : 0.0;
+    return getGeometry(state).potential_energy_J;
   }
 
  private:
-  TmjContactGeometry calcGeometry(const SimTK::State& state) const {
-    TmjContactGeometry g;
+  void updateCache(const SimTK::State& state, TmjContactCache& cache) const {
+    TmjContactGeometry& g = cache.geometry;
+    g = TmjContactGeometry();
+    cache.contacts.clear();
     const SimTK::Vec3 p_G_center = mandible_.findStationLocationInGround(state, p_M_center_);
-    g.p_B_center_m = toEigen(~surface_body_.getBodyTransform(state) * p_G_center);
+    const Eigen::Vector3d center = toEigen(~surface_body_.getBodyTransform(state) * p_G_center);
+    g.p_B_center_m = center;
     g.penetration_m = -std::numeric_limits<double>::infinity();
-    const fem::TriangleBvh::ClosestPoint closest =
-        bvh_.findClosestPoint(g.p_B_center_m, -1, radius_m_);
-    if (closest.triangle < 0) return g;  // nothing within R: clear
-    g.triangle = closest.triangle;
-    g.p_B_closest_m = closest.point;
-    const Eigen::Vector3d n = calcPseudoNormal(closest);
-    const Eigen::Vector3d offset = g.p_B_center_m - closest.point;
-    const double side = offset.dot(n);
-    if (!(side > 0) && !(closest.distance == 0)) {
-      g.center_behind_surface = true;
-      return g;
+    bvh_.findTrianglesWithin(center, radius_m_, &cache.candidates);
+    for (const int t : cache.candidates) {
+      const Eigen::Vector3d r = center - triangles_.centroids_m.col(t);
+      const double distance_squared = r.squaredNorm();
+      if (!(r.dot(triangles_.normals.col(t)) > 0)) {  // behind (or degenerate): no force
+        if (distance_squared < radius_m_ * radius_m_ && triangles_.areas_m2[static_cast<size_t>(t)] > 0) {
+          g.center_behind_surface = true;
+        }
+        continue;
+      }
+      const double distance = std::sqrt(distance_squared);  // > 0: C is strictly in front
+      const double penetration = radius_m_ - distance;
+      if (penetration > g.penetration_m) g.penetration_m = penetration;
+      if (!(penetration > 0)) continue;
+      TmjTriangleContact c;
+      c.triangle = t;
+      c.area_m2 = triangles_.areas_m2[static_cast<size_t>(t)];
+      c.penetration_m = penetration;
+      c.u_B = r / distance;
+      cache.contacts.push_back(c);
+      g.contact_area_m2 += c.area_m2;
+      g.elastic_force_B_N += (c.area_m2 * law_.calcForce(penetration, 0.0)) * c.u_B;
+      g.potential_energy_J += c.area_m2 * law_.calcPotentialEnergy(penetration);
+      if (g.triangle < 0 || penetration >= g.penetration_m) {
+        g.triangle = t;
+        g.p_B_closest_m = triangles_.centroids_m.col(t);
+      }
     }
-    g.penetration_m = radius_m_ - closest.distance;
-    // On the surface itself u is undefined; the pseudo-normal is its limit from the front.
-    g.direction_B = closest.distance > 0 ? Eigen::Vector3d(offset / closest.distance)
-                                         : Eigen::Vector3d(n.normalized());
-    g.in_contact = g.penetration_m > 0;
-    if (!g.in_contact) g.direction_B.setZero();
-    return g;
-  }
-
-  Eigen::Vector3d calcPseudoNormal(const fem::TriangleBvh::ClosestPoint& closest) const {
-    const int t = closest.triangle;
-    const auto edge = [&](int k) { return normals_.edge[3 * static_cast<size_t>(t) + k]; };
-    switch (closest.feature) {
-      case fem::TriangleFeature::kVertexA: return normals_.vertex[triangles_(0, t)];
-      case fem::TriangleFeature::kVertexB: return normals_.vertex[triangles_(1, t)];
-      case fem::TriangleFeature::kVertexC: return normals_.vertex[triangles_(2, t)];
-      case fem::TriangleFeature::kEdgeAB: return edge(0);
-      case fem::TriangleFeature::kEdgeBC: return edge(1);
-      case fem::TriangleFeature::kEdgeCA: return edge(2);
-      case fem::TriangleFeature::kFace: break;
-    }
-    return normals_.face[t];
+    g.num_contact_triangles = static_cast<int>(cache.contacts.size());
+    g.in_contact = g.num_contact_triangles > 0;
+    const double elastic = g.elastic_force_B_N.norm();
+    if (elastic > 0) g.direction_B = g.elastic_force_B_N / elastic;
   }
 
   const SimTK::GeneralForceSubsystem& forces_;
@@ -191,9 +203,8 @@ class TmjSphereMeshContactImpl : public SimTK::Force::Custom::Implementation {
   double radius_m_;
   SimTK::MobilizedBody surface_body_;
   fem::TriangleBvh bvh_;
-  PseudoNormals normals_;
-  Eigen::Matrix3Xi triangles_;
-  mutable SimTK::CacheEntryIndex geometry_index_;  // set once, in realizeTopology
+  TriangleData triangles_;
+  mutable SimTK::CacheEntryIndex cache_index_;  // set once, in realizeTopology
 };
 
 }  // namespace internal

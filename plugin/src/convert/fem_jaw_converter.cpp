@@ -367,10 +367,15 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
     ++report.num_ligaments;
   }
 
-  // --- penalty law shared by the TMJ and the bite planes --------------------------------------
-  const std::string law = "stiffness=\"" + num(options.contact_stiffness_N_per_m) + "\" exponent=\"" +
-                          num(options.contact_exponent) + "\" dissipation_s_per_m=\"" +
-                          num(options.contact_dissipation_s_per_m) + "\"";
+  // --- penalty laws: a force law for the bite planes, a pressure law for the TMJ --------------
+  const auto penaltyLaw = [&](double stiffness, double exponent, double dissipation) {
+    return "stiffness=\"" + num(stiffness) + "\" exponent=\"" + num(exponent) + "\" dissipation_s_per_m=\"" +
+           num(dissipation) + "\"";
+  };
+  const std::string law = penaltyLaw(options.contact_stiffness_N_per_m, options.contact_exponent,
+                                     options.contact_dissipation_s_per_m);
+  const std::string tmj_law =
+      penaltyLaw(options.tmj_stiffness_Pa_per_m, options.tmj_exponent, options.tmj_dissipation_s_per_m);
 
   // --- bite planes: the lineage's five, plus right-side mirrors of the four Brux planes --------
   std::ostringstream bite_xml;
@@ -429,7 +434,7 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
     meshes.push_back({mesh_name, formatObj(layer.getArticularSurface(),
                                            "articular face of " + side.file_skull +
                                                " (rotated into the skull frame, mm; normals toward the condyle)")});
-    tmj_xml << "    <tmj_contact name=\"tmj_" << side.side << "\" side=\"" << side.side << "\" " << law << ">\n"
+    tmj_xml << "    <tmj_contact name=\"tmj_" << side.side << "\" side=\"" << side.side << "\" " << tmj_law << ">\n"
             << "      <condyle body=\"mandible\" center=\"" << vec(condyle_G[s] - jaw_origin) << "\" radius=\""
             << num(radius) << "\"/>\n"
             << "      <articular_surface body=\"skull\" mesh=\"" << mesh_name << "\"/>\n"

@@ -366,7 +366,10 @@ TEST(FemJawConverter, ArticularSurfacesFaceTheCondylesWhichJustTouchThem) {
     const tinyxml2::XMLElement* surface = t->FirstChildElement("articular_surface");
     EXPECT_STREQ(condyle->Attribute("body"), "mandible");
     EXPECT_STREQ(surface->Attribute("body"), "skull");
-    EXPECT_DOUBLE_EQ(attributeDouble(t, "stiffness"), 2e6);
+    // A pressure law for the distributed TMJ contact (Pa/m), not the bite planes' N/m.
+    EXPECT_DOUBLE_EQ(attributeDouble(t, "stiffness"), 2e10);
+    EXPECT_DOUBLE_EQ(attributeDouble(t, "exponent"), 1.0);
+    EXPECT_DOUBLE_EQ(attributeDouble(t, "dissipation_s_per_m"), 2.0);
     const Vector3d center = c.toWorld(condyle, "center");
     const Vector3d expected = side == "left"
                                   ? c.yaml.at("markers").at("jaw_fixed_markers").at("ltmj_world").asVector3()

@@ -26,10 +26,16 @@ namespace jawsim::plugin::convert {
 /// docs/fem-jaw-conversion.md).
 struct FemJawConversionOptions {
   MandibleInertiaAssumptions inertia;  ///< the mandible COM/inertia estimate
-  /// Rigid TMJ and bite-plane penalty law: f = k δ^e (1 + 1.5 c δ̇).
+  /// Bite-plane penalty law: f = k δ^e (1 + 1.5 c δ̇), k in N/m^e.
   double contact_stiffness_N_per_m = 2e6;
   double contact_exponent = 1.0;
   double contact_dissipation_s_per_m = 2.0;
+  /// Rigid-TMJ pressure law (distributed over the articular mesh): p = k δ^e (1 + 1.5 c δ̇),
+  /// k in Pa/m^e. A sphere on a plane then carries F ≈ π k R δ² (e = 1): about 0.5 mm at 100 N
+  /// for R ≈ 6 mm, a compliant substitute for the missing disk and cartilage.
+  double tmj_stiffness_Pa_per_m = 2e10;
+  double tmj_exponent = 1.0;
+  double tmj_dissipation_s_per_m = 2.0;
 };
 
 /// What a conversion produced (for the command line's summary and for tests).
