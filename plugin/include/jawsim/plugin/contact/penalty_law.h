@@ -9,6 +9,8 @@
 /// HuntCrossleyForce). The clamp at 0 stops a separating contact from pulling. The elastic part
 /// k·δ^e derives from V(δ) = k·δ^(e+1)/(e+1), the potential energy the force elements report,
 /// so that with c = 0 a contact conserves energy.
+/// The TMJ contact (tmj_sphere_mesh_contact.h) uses the same law as a pressure: k in Pa/m^e,
+/// calcForce in Pa, calcPotentialEnergy in J/m², integrated over the articular surface.
 
 #include <string>
 

@@ -117,7 +117,7 @@ struct Ligament {
 /// Unilateral penalty law shared by the rigid contacts (Hunt & Crossley 1975):
 /// f = k·δ^e·(1 + 1.5·c·δ̇) for penetration δ > 0, and never negative.
 struct PenaltyLaw {
-  double stiffness = 0;              ///< k, in N/m^e
+  double stiffness = 0;              ///< k: N/m^e (bite planes); Pa/m^e for TMJ contacts (a pressure law)
   double exponent = 1.0;             ///< e ≥ 1
   double dissipation_s_per_m = 0;    ///< c
 };
