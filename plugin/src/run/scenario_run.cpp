@@ -227,6 +227,11 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
   system::SystemOptions system_options;
   system_options.gravity = scenario.gravity_enabled;
   system::JawSystem jaw(model, excitation, system_options);
+  JAWSIM_THROW_UNLESS(!(jaw.usesCablePaths() && scenario.integrator.type == scenario::IntegratorType::kBackwardEuler),
+                      scenario.source_file.string() + " <integrator>",
+                      "the model has ligaments over wrap cylinders (Simbody cable paths), which only Simbody's "
+                      "integrators keep current",
+                      "use type=\"rk-merson\" or type=\"cpodes\" with this model");
   SimTK::State state = jaw.makeInitialState();
   if (scenario.initial_pose.mandible_offset) {
     applyMandibleOffset(jaw, *scenario.initial_pose.mandible_offset, &state);

@@ -70,7 +70,13 @@ JawSystem::JawSystem(std::shared_ptr<const model::JawModel> model,
                           static_cast<int>(i));
   }
   for (int i = 0; i < static_cast<int>(m.ligaments.size()); ++i) {
-    ligaments_.emplace_back(forces_, cables_, m, i, mobilized_bodies_);
+    if (m.ligaments[i].has_wrap_cylinder) {
+      ligament_slots_.push_back({true, static_cast<int>(cable_ligaments_.size())});
+      cable_ligaments_.emplace_back(forces_, cables_, m, i, mobilized_bodies_);
+    } else {
+      ligament_slots_.push_back({false, static_cast<int>(segmented_ligaments_.size())});
+      segmented_ligaments_.emplace_back(forces_, m, i, mobilized_bodies_);
+    }
   }
   for (int i = 0; i < static_cast<int>(m.tmj_contacts.size()); ++i) {
     tmj_contacts_.emplace_back(forces_, m, i, mobilized_bodies_);
@@ -113,12 +119,15 @@ MuscleSample JawSystem::calcMuscleSample(const SimTK::State& state, int muscle) 
 }
 
 LigamentSample JawSystem::calcLigamentSample(const SimTK::State& state, int ligament) const {
-  const ligament::CableLigament& l = ligaments_[ligament];
-  LigamentSample sample;
-  sample.length_m = l.getLength(state);
-  sample.lengthening_speed_m_per_s = l.getLengtheningSpeed(state);
-  sample.tension_N = l.getTension(state);
-  return sample;
+  const LigamentSlot slot = ligament_slots_[ligament];
+  auto sampleOf = [&state](const auto& l) {
+    LigamentSample sample;
+    sample.length_m = l.getLength(state);
+    sample.lengthening_speed_m_per_s = l.getLengtheningSpeed(state);
+    sample.tension_N = l.getTension(state);
+    return sample;
+  };
+  return slot.wrapped ? sampleOf(cable_ligaments_[slot.index]) : sampleOf(segmented_ligaments_[slot.index]);
 }
 
 TmjSample JawSystem::calcTmjSample(const SimTK::State& state, int contact) const {

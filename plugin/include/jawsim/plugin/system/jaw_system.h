@@ -19,6 +19,7 @@
 #include "jawsim/plugin/contact/bite_plane_contact.h"
 #include "jawsim/plugin/contact/tmj_sphere_mesh_contact.h"
 #include "jawsim/plugin/ligament/cable_ligament.h"
+#include "jawsim/plugin/ligament/segmented_ligament.h"
 #include "jawsim/plugin/muscle/excitation_source.h"
 #include "jawsim/plugin/muscle/muscle_activations.h"
 #include "jawsim/plugin/muscle/point_to_point_muscle.h"
@@ -79,6 +80,10 @@ class JawSystem {
 
   const muscle::MuscleActivations& getActivations() const { return activations_; }
 
+  /// Whether some ligament wraps over a cylinder, i.e. follows a Simbody CablePath, whose path
+  /// data only Simbody's own integrators keep current (see segmented_ligament.h).
+  bool usesCablePaths() const { return !cable_ligaments_.empty(); }
+
  private:
   std::shared_ptr<const model::JawModel> model_;
   std::shared_ptr<const muscle::ExcitationSource> excitations_;
@@ -90,7 +95,14 @@ class JawSystem {
   // Force handles (Simbody's force subsystem owns the implementations).
   muscle::MuscleActivations activations_;
   std::vector<muscle::PointToPointMuscle> muscles_;          ///< [muscles]
-  std::vector<ligament::CableLigament> ligaments_;           ///< [ligaments]
+  /// Each model ligament is a CableLigament (with a wrap cylinder) or a SegmentedLigament.
+  struct LigamentSlot {
+    bool wrapped;
+    int index;   ///< into cable_ligaments_ or segmented_ligaments_
+  };
+  std::vector<LigamentSlot> ligament_slots_;                 ///< [ligaments]
+  std::vector<ligament::CableLigament> cable_ligaments_;
+  std::vector<ligament::SegmentedLigament> segmented_ligaments_;
   std::vector<contact::TmjSphereMeshContact> tmj_contacts_;  ///< [tmj contacts]
   std::vector<contact::BitePlaneContact> bite_planes_;       ///< [bite planes]
 };
