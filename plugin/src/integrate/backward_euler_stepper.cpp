@@ -164,8 +164,22 @@ bool BackwardEulerStepper::tryNewton(double h) {
     }
     // Newton with a stale Jacobian (a contact made since it was formed) can run away: when the
     // residual does not fall, form the Jacobian afresh at the current iterate and redo the
-    // update; with a fresh one, halve the update until the residual falls.
+    // update; with a fresh one, halve the update until the residual falls. While z still
+    // moves, the u-residual also answers to the z update (activations drive the muscles),
+    // which the u-Jacobian leaves out: such steps are taken whole (block Gauss–Seidel; z
+    // settles in one or two of them, its dynamics being independent of q and u).
     double trial_residual = calcResidual(trial_u, trial_z, h, &trial_r_u, &trial_r_z);
+    const bool z_settled =
+        max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial_z);
+    if (!z_settled && std::isfinite(trial_residual)) {
+      u = trial_u;
+      z = trial_z;
+      r_u.swap(trial_r_u);
+      r_z.swap(trial_r_z);
+      residual = trial_residual;
+      fresh_jacobian = false;
+      continue;
+    }
     if (!(trial_residual < residual) && !fresh_jacobian) {
       updateJacobian(u, z, h, r_u, r_z);
       fresh_jacobian = true;
@@ -204,7 +218,7 @@ bool BackwardEulerStepper::acceptTrial(int iterations) {
   // step old, which only matters for hints such as a cable's continuation data.
   std::swap(state_, trial_);
   // Slow convergence means the Jacobian has gone stale: form a new one next step.
-  if (iterations > 3) jacobian_valid_ = false;
+  if (iterations > 4) jacobian_valid_ = false;
   ++stats_.steps;
   return true;
 }
