@@ -5,7 +5,7 @@
 <scenario version="1" name="rest">
   <description>Postural rest, rigid TMJ, converted anatomical model</description>
   <model file="../build/models/fem_jaw/fem_jaw.urdf"/>
-  <time duration_s="1.0" step_s="0.001"/>
+  <time duration_s="2.0" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>
   <initial_pose settle="false"/>

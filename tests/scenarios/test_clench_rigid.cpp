@@ -35,9 +35,24 @@ TEST(ClenchRigid, StopsAtOcclusionAndTheBiteForceBalancesMusclesAndJoints) {
   jaw.getSystem().realize(s, SimTK::Stage::Acceleration);
 
   const SimTK::MobilizedBody& mandible = jaw.getMobilizedBody(model->mandible);
-  // At rest at occlusion: no velocity left, and the incisors closed to within a millimetre.
+  // At rest at occlusion: no velocity left, and the teeth stopped on their bite planes: the
+  // posterior planes of both sides carry the bite, each pressed in by no more than its
+  // penalty's compliance, and the incisor within a millimetre of its own plane.
   EXPECT_LT(mandible.getBodyOriginVelocity(s).norm(), 1e-4);
-  EXPECT_LT(jaw.calcInterincisalGap(s), 1e-3);
+  int left_contacts = 0, right_contacts = 0;
+  for (int b = 0; b < static_cast<int>(model->bite_planes.size()); ++b) {
+    const auto& plane = model->bite_planes[b];
+    const SimTK::Vec3 p = mandible.findStationLocationInGround(s, toVec3(plane.point.p_B_m));
+    const double penetration_m = -~(p - toVec3(plane.p_B_plane_m)) * toVec3(plane.normal_B);
+    const double force_N = jaw.calcBiteForce(s, b);
+    EXPECT_LT(penetration_m, 1.1 * force_N / plane.law.stiffness + 1e-6) << plane.name;
+    if (plane.name == "BiteICP") {
+      EXPECT_GT(penetration_m, -1e-3) << "the incisor is far from occlusion";
+    }
+    if (force_N > 1.0) ++(plane.name.find("_right") != std::string::npos ? right_contacts : left_contacts);
+  }
+  EXPECT_GE(left_contacts, 1);
+  EXPECT_GE(right_contacts, 1);
 
   const SimTK::Vec3 com = mandible.findMassCenterLocationInGround(s);
   SimTK::Vec3 force(0), moment(0), muscle_force(0);

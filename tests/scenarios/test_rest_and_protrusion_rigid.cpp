@@ -19,12 +19,12 @@ TEST(RestRigid, HangsToASmallSteadyGap) {
   const double gap = number(result.summary, "final_interincisal_gap_m");
   EXPECT_GT(gap, 0.5e-3) << "the teeth should part at rest";
   EXPECT_LT(gap, 15e-3) << "rest is a small opening, not a gape";
-  // Steady: over the last 0.2 s the gap changes by less than 2 % of itself.
+  // Steady: over the last 0.2 s (of 2 s) the gap changes by less than 2 % of itself.
   const auto states = jawsim::plugin::output::readStoFile(
       std::filesystem::path(JAWSIM_BINARY_DIR) / "test-output/scenarios/rest/states.sto");
   const int column = states.findColumn("interincisal_gap_m");
-  const double at_0_8 = states.rows[states.numRows() - 21][column];
-  EXPECT_NEAR(gap, at_0_8, 0.02 * gap);
+  const double at_1_8 = states.rows[states.numRows() - 21][column];
+  EXPECT_NEAR(gap, at_1_8, 0.02 * gap);
 }
 
 TEST(ProtrusionRigid, BringsTheIncisorForward) {
