@@ -211,33 +211,41 @@ class TmjSphereMeshContactImpl : public SimTK::Force::Custom::Implementation {
 
 namespace {
 
+/// The element for a sphere (centre `center` on one body, radius `radius_m`) against a mesh
+/// on another; `where` names the model element in messages.
 internal::TmjSphereMeshContactImpl* makeImpl(
+    const SimTK::GeneralForceSubsystem& forces, const model::JawModel& model,
+    const std::vector<SimTK::MobilizedBody>& mobilized_bodies, const std::string& where,
+    const std::string& name, const model::BodyPoint& center, double radius_m, int surface_body,
+    const fem::TriMesh& surface_B_m, const model::PenaltyLaw& law) {
+  JAWSIM_THROW_UNLESS(mobilized_bodies.size() == model.bodies.size(), "TmjSphereMeshContact",
+                      "got " + std::to_string(mobilized_bodies.size()) +
+                          " mobilized bodies for a model of " + std::to_string(model.bodies.size()) +
+                          " bodies",
+                      "pass one MobilizedBody per model body");
+  const int num_bodies = static_cast<int>(model.bodies.size());
+  JAWSIM_THROW_UNLESS(center.body >= 0 && center.body < num_bodies && surface_body >= 0 &&
+                          surface_body < num_bodies,
+                      where, "refers to a body that does not exist", "name links of the model");
+  JAWSIM_THROW_UNLESS(std::isfinite(radius_m) && radius_m > 0 && center.p_B_m.allFinite(), where,
+                      "sphere radius " + std::to_string(radius_m) +
+                          " m is not a finite length > 0, or its centre is not finite",
+                      "give a finite centre and a positive radius");
+  return new internal::TmjSphereMeshContactImpl(forces, name, PenaltyLaw(law, where),
+                                                mobilized_bodies[center.body], toVec3(center.p_B_m),
+                                                radius_m, mobilized_bodies[surface_body], surface_B_m);
+}
+
+internal::TmjSphereMeshContactImpl* makeTmjImpl(
     const SimTK::GeneralForceSubsystem& forces, const model::JawModel& model, int index,
     const std::vector<SimTK::MobilizedBody>& mobilized_bodies) {
   JAWSIM_THROW_UNLESS(index >= 0 && index < static_cast<int>(model.tmj_contacts.size()),
                       "TmjSphereMeshContact", "TMJ contact index " + std::to_string(index) +
                           " is not one of the model's " + std::to_string(model.tmj_contacts.size()),
                       "pass an index into JawModel::tmj_contacts");
-  JAWSIM_THROW_UNLESS(mobilized_bodies.size() == model.bodies.size(), "TmjSphereMeshContact",
-                      "got " + std::to_string(mobilized_bodies.size()) +
-                          " mobilized bodies for a model of " + std::to_string(model.bodies.size()) +
-                          " bodies",
-                      "pass one MobilizedBody per model body");
   const model::TmjContact& tmj = model.tmj_contacts[index];
-  const std::string where = "tmj_contact '" + tmj.name + "'";
-  const int num_bodies = static_cast<int>(model.bodies.size());
-  JAWSIM_THROW_UNLESS(tmj.condyle_center.body >= 0 && tmj.condyle_center.body < num_bodies &&
-                          tmj.surface_body >= 0 && tmj.surface_body < num_bodies,
-                      where, "refers to a body that does not exist", "name links of the model");
-  JAWSIM_THROW_UNLESS(std::isfinite(tmj.condyle_radius_m) && tmj.condyle_radius_m > 0 &&
-                          tmj.condyle_center.p_B_m.allFinite(),
-                      where, "condyle radius " + std::to_string(tmj.condyle_radius_m) +
-                          " m is not a finite length > 0, or its centre is not finite",
-                      "give a finite centre and a positive radius");
-  return new internal::TmjSphereMeshContactImpl(
-      forces, tmj.name, PenaltyLaw(tmj.law, where), mobilized_bodies[tmj.condyle_center.body],
-      toVec3(tmj.condyle_center.p_B_m), tmj.condyle_radius_m, mobilized_bodies[tmj.surface_body],
-      tmj.surface_B_m);
+  return makeImpl(forces, model, mobilized_bodies, "tmj_contact '" + tmj.name + "'", tmj.name,
+                  tmj.condyle_center, tmj.condyle_radius_m, tmj.surface_body, tmj.surface_B_m, tmj.law);
 }
 
 }  // namespace
@@ -245,7 +253,24 @@ internal::TmjSphereMeshContactImpl* makeImpl(
 TmjSphereMeshContact::TmjSphereMeshContact(SimTK::GeneralForceSubsystem& forces,
                                            const model::JawModel& model, int index,
                                            const std::vector<SimTK::MobilizedBody>& mobilized_bodies)
-    : SimTK::Force::Custom(forces, makeImpl(forces, model, index, mobilized_bodies)) {}
+    : SimTK::Force::Custom(forces, makeTmjImpl(forces, model, index, mobilized_bodies)) {}
+
+TmjSphereMeshContact::TmjSphereMeshContact(SimTK::GeneralForceSubsystem& forces,
+                                           internal::TmjSphereMeshContactImpl* implementation)
+    : SimTK::Force::Custom(forces, implementation) {}
+
+TmjSphereMeshContact TmjSphereMeshContact::makeToothContact(
+    SimTK::GeneralForceSubsystem& forces, const model::JawModel& model, int index,
+    const std::vector<SimTK::MobilizedBody>& mobilized_bodies) {
+  JAWSIM_THROW_UNLESS(index >= 0 && index < static_cast<int>(model.tooth_contacts.size()),
+                      "TmjSphereMeshContact", "tooth contact index " + std::to_string(index) +
+                          " is not one of the model's " + std::to_string(model.tooth_contacts.size()),
+                      "pass an index into JawModel::tooth_contacts");
+  const model::ToothContact& tooth = model.tooth_contacts[index];
+  return TmjSphereMeshContact(
+      forces, makeImpl(forces, model, mobilized_bodies, "tooth_contact '" + tooth.name + "'", tooth.name,
+                       tooth.tooth, tooth.radius_m, tooth.surface_body, tooth.surface_B_m, tooth.law));
+}
 
 const internal::TmjSphereMeshContactImpl& TmjSphereMeshContact::getImpl() const {
   return dynamic_cast<const internal::TmjSphereMeshContactImpl&>(getImplementation());

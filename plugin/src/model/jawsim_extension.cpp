@@ -37,7 +37,7 @@ class ExtensionReader {
 
   void read(const ExtensionElement& jawsim) {
     jawsim.checkChildren({"gravity", "body_damping", "marker", "interincisal", "condyle_markers", "muscle",
-                          "muscle_group", "ligament", "tmj_contact", "bite_plane"});
+                          "muscle_group", "ligament", "tmj_contact", "bite_plane", "tooth_contact"});
     // Markers first: <interincisal> and <condyle_markers> refer to them wherever they are.
     for (const ExtensionElement& e : jawsim.children("marker")) readMarker(e);
     for (const ExtensionElement& e : jawsim.children("muscle")) readMuscle(e);
@@ -46,6 +46,7 @@ class ExtensionReader {
     for (const ExtensionElement& e : jawsim.children("ligament")) readLigament(e);
     for (const ExtensionElement& e : jawsim.children("tmj_contact")) readTmjContact(e);
     for (const ExtensionElement& e : jawsim.children("bite_plane")) readBitePlane(e);
+    for (const ExtensionElement& e : jawsim.children("tooth_contact")) readToothContact(e);
     for (const ExtensionElement& e : jawsim.children("body_damping")) readBodyDamping(e);
     if (const auto gravity = jawsim.optionalChild("gravity")) {
       gravity->checkAttributes({"acceleration_m_per_s2"});
@@ -387,6 +388,34 @@ class ExtensionReader {
     }
   }
 
+  void readToothContact(const ExtensionElement& e) {
+    e.checkAttributes({"name", "stiffness", "exponent", "dissipation_s_per_m"});
+    e.checkChildren({"tooth", "surface"});
+    ToothContact contact;
+    contact.name = uniqueName(e, tooth_names_);
+    contact.law = readPenaltyLaw(e);
+    const ExtensionElement tooth = e.requiredChild("tooth");
+    tooth.checkAttributes({"body", "point", "radius"});
+    tooth.checkChildren({});
+    contact.tooth = readBodyPoint(tooth);
+    contact.radius_m = tooth.getLength("radius");
+    tooth.requirePositive("radius", contact.radius_m);
+    const ExtensionElement surface = e.requiredChild("surface");
+    surface.checkAttributes({"body", "mesh"});
+    surface.checkChildren({});
+    contact.surface_body = bodyRef(surface);
+    if (contact.surface_body == contact.tooth.body) {
+      surface.failAttribute("body", "is the tooth's body too", "put the opposing surface on the other body (the skull)");
+    }
+    contact.surface_mesh_file = resolveMesh(surface, "mesh");
+    contact.surface_B_m = fem::readSurfaceMesh(contact.surface_mesh_file.string());
+    if (contact.surface_B_m.numTriangles() == 0) {
+      surface.failAttribute("mesh", "names a mesh without triangles", "give a triangle mesh of the opposing surface");
+    }
+    fem::scaleInPlace(contact.surface_B_m, e.context().length_scale_m);
+    model_.tooth_contacts.push_back(std::move(contact));
+  }
+
   void readBitePlane(const ExtensionElement& e) {
     e.checkAttributes({"name", "stiffness", "exponent", "dissipation_s_per_m"});
     e.checkChildren({"point", "plane"});
@@ -429,7 +458,8 @@ class ExtensionReader {
 
   std::filesystem::path urdf_;
   JawModel& model_;
-  std::set<std::string> marker_names_, muscle_names_, group_names_, ligament_names_, tmj_names_, bite_names_;
+  std::set<std::string> marker_names_, muscle_names_, group_names_, ligament_names_, tmj_names_, bite_names_,
+      tooth_names_;
   std::set<int> damped_bodies_;
 };
 

@@ -129,7 +129,7 @@ std::string formatModelSummary(const JawModel& model) {
   out << "\nTMJ contacts: " << model.tmj_contacts.size() << "\n";
   if (!model.tmj_contacts.empty()) {
     TextTable table({"name", "side", "condyle body", "condyle radius [m]", "surface body", "triangles",
-                     "stiffness [N/m^e]", "exponent e", "dissipation [s/m]"});
+                     "stiffness [Pa/m^e]", "exponent e", "dissipation [s/m]"});
     for (const TmjContact& t : model.tmj_contacts) {
       table.add({t.name, t.side, bodyName(model, t.condyle_center.body), num(t.condyle_radius_m),
                  bodyName(model, t.surface_body), std::to_string(t.surface_B_m.numTriangles()),
@@ -150,6 +150,18 @@ std::string formatModelSummary(const JawModel& model) {
           (R_GP * b.normal_B).dot(calcInitialPointInWorld(model, b.point) - (R_GP * b.p_B_plane_m + p_GP));
       table.add({b.name, bodyName(model, b.point.body), bodyName(model, b.plane_body), vec(b.normal_B, 4),
                  num(clearance_m), num(b.law.stiffness), num(b.law.exponent)});
+    }
+    table.print(out);
+  }
+
+  out << "\ntooth contacts: " << model.tooth_contacts.size() << "\n";
+  if (!model.tooth_contacts.empty()) {
+    TextTable table({"name", "tooth body", "radius [m]", "surface body", "triangles", "stiffness [Pa/m^e]",
+                     "exponent e", "dissipation [s/m]"});
+    for (const ToothContact& t : model.tooth_contacts) {
+      table.add({t.name, bodyName(model, t.tooth.body), num(t.radius_m), bodyName(model, t.surface_body),
+                 std::to_string(t.surface_B_m.numTriangles()), num(t.law.stiffness), num(t.law.exponent),
+                 num(t.law.dissipation_s_per_m)});
     }
     table.print(out);
   }

@@ -58,6 +58,9 @@ RunRecorder::RunRecorder(const system::JawSystem& system, RecordedTables tables)
   for (const model::BitePlane& b : model.bite_planes) {
     contact_.column_labels.push_back(b.name + "_force_N");
   }
+  for (const model::ToothContact& t : model.tooth_contacts) {
+    contact_.column_labels.push_back(t.name + "_force_N");
+  }
   contact_.column_labels.push_back("bite_force_N");
 }
 
@@ -121,6 +124,11 @@ void RunRecorder::record(const SimTK::State& state, double time_s) {
   double bite_total_N = 0;
   for (int b = 0; b < static_cast<int>(model.bite_planes.size()); ++b) {
     const double f = system_.calcBiteForce(state, b);
+    row.push_back(f);
+    bite_total_N += f;
+  }
+  for (int c = 0; c < static_cast<int>(model.tooth_contacts.size()); ++c) {
+    const double f = system_.calcToothForce(state, c);
     row.push_back(f);
     bite_total_N += f;
   }

@@ -84,6 +84,9 @@ JawSystem::JawSystem(std::shared_ptr<const model::JawModel> model,
   for (int i = 0; i < static_cast<int>(m.bite_planes.size()); ++i) {
     bite_planes_.emplace_back(forces_, m, i, mobilized_bodies_);
   }
+  for (int i = 0; i < static_cast<int>(m.tooth_contacts.size()); ++i) {
+    tooth_contacts_.push_back(contact::TmjSphereMeshContact::makeToothContact(forces_, m, i, mobilized_bodies_));
+  }
   system_.realizeTopology();
 }
 
@@ -141,6 +144,10 @@ TmjSample JawSystem::calcTmjSample(const SimTK::State& state, int contact) const
 
 double JawSystem::calcBiteForce(const SimTK::State& state, int plane) const {
   return bite_planes_[plane].getNormalForce(state);
+}
+
+double JawSystem::calcToothForce(const SimTK::State& state, int contact) const {
+  return tooth_contacts_[contact].getForceOnMandibleInGround(state).norm();
 }
 
 }  // namespace jawsim::plugin::system

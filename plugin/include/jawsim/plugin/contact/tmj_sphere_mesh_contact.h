@@ -107,6 +107,12 @@ class TmjSphereMeshContact : public SimTK::Force::Custom {
   ///         TriangleBvh refuses.
   TmjSphereMeshContact(SimTK::GeneralForceSubsystem& forces, const model::JawModel& model,
                        int index, const std::vector<SimTK::MobilizedBody>& mobilized_bodies);
+  /// The same contact law for model.tooth_contacts[index]: a tooth's sphere against the
+  /// opposing surface (point-against-mesh teeth contact).
+  static TmjSphereMeshContact makeToothContact(SimTK::GeneralForceSubsystem& forces,
+                                               const model::JawModel& model, int index,
+                                               const std::vector<SimTK::MobilizedBody>& mobilized_bodies);
+  TmjSphereMeshContact() = default;
 
   /// The model TMJ contact's name.
   const std::string& getName() const;
@@ -128,6 +134,7 @@ class TmjSphereMeshContact : public SimTK::Force::Custom {
   TmjContactKinematics calcKinematics(const SimTK::State& state) const;
 
  private:
+  TmjSphereMeshContact(SimTK::GeneralForceSubsystem& forces, internal::TmjSphereMeshContactImpl* implementation);
   const internal::TmjSphereMeshContactImpl& getImpl() const;
 };
 

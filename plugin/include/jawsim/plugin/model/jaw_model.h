@@ -136,6 +136,19 @@ struct TmjContact {
   PenaltyLaw law;
 };
 
+/// Teeth against a surface (point-against-mesh contact): a small sphere at a tooth point of
+/// the jaw pressed against a triangle mesh on the skull (an occlusal surface or the opposing
+/// dentition), whose normals point toward the teeth. Same distributed law as TmjContact.
+struct ToothContact {
+  std::string name;
+  BodyPoint tooth;                   ///< the sphere's centre, on the moving jaw
+  double radius_m = 0;               ///< the sphere's radius (a cusp's)
+  int surface_body = -1;
+  std::filesystem::path surface_mesh_file;  ///< absolute path, for messages and outputs
+  fem::TriMesh surface_B_m;          ///< the surface in the surface body's frame, m
+  PenaltyLaw law;                    ///< a pressure law: stiffness in Pa/m^exponent
+};
+
 /// A bite plane: a point on the mandible that must stay on the side of a plane (fixed to the
 /// skull) that its normal points to (the lineage's unilateral PlanarConnector). Teeth contact.
 struct BitePlane {
@@ -163,6 +176,7 @@ struct JawModel {
   std::vector<Ligament> ligaments;
   std::vector<TmjContact> tmj_contacts;
   std::vector<BitePlane> bite_planes;
+  std::vector<ToothContact> tooth_contacts;
   std::vector<Marker> markers;
   Eigen::Vector3d gravity_G_m_per_s2{0, 0, -9.81};
   int upper_incisor_marker = -1;                   ///< inter-incisal gap = |lower − upper|

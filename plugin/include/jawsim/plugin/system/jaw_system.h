@@ -77,6 +77,8 @@ class JawSystem {
   TmjSample calcTmjSample(const SimTK::State& state, int contact) const;
   /// The bite plane's normal contact force on the jaw, ≥ 0 [N] (Velocity).
   double calcBiteForce(const SimTK::State& state, int plane) const;
+  /// The magnitude of a tooth contact's force on the jaw, ≥ 0 [N] (Velocity).
+  double calcToothForce(const SimTK::State& state, int contact) const;
 
   const muscle::MuscleActivations& getActivations() const { return activations_; }
 
@@ -105,6 +107,7 @@ class JawSystem {
   std::vector<ligament::SegmentedLigament> segmented_ligaments_;
   std::vector<contact::TmjSphereMeshContact> tmj_contacts_;  ///< [tmj contacts]
   std::vector<contact::BitePlaneContact> bite_planes_;       ///< [bite planes]
+  std::vector<contact::TmjSphereMeshContact> tooth_contacts_;  ///< [tooth contacts]
 };
 
 }  // namespace jawsim::plugin::system
