@@ -54,6 +54,7 @@ RunRecorder::RunRecorder(const system::JawSystem& system, RecordedTables tables)
     appendXyz(c.name + "_F", "N", &contact_.column_labels);
     contact_.column_labels.push_back(c.name + "_force_N");
     contact_.column_labels.push_back(c.name + "_penetration_m");
+    contact_.column_labels.push_back(c.name + "_area_m2");
   }
   for (const model::BitePlane& b : model.bite_planes) {
     contact_.column_labels.push_back(b.name + "_force_N");
@@ -118,6 +119,7 @@ void RunRecorder::record(const SimTK::State& state, double time_s) {
     const double magnitude = s.force_on_mandible_G_N.norm();
     row.push_back(magnitude);
     row.push_back(s.penetration_m);
+    row.push_back(s.contact_area_m2);
     double& side_max = model.tmj_contacts[c].side == "left" ? max_tmj_left_N_ : max_tmj_right_N_;
     side_max = std::max(side_max, magnitude);
   }

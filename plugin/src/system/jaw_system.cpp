@@ -139,6 +139,8 @@ TmjSample JawSystem::calcTmjSample(const SimTK::State& state, int contact) const
   sample.force_on_mandible_G_N = k.force_on_mandible_G_N;
   sample.contact_point_G_m = k.p_G_contact_m;
   sample.penetration_m = std::isfinite(k.geometry.penetration_m) ? k.geometry.penetration_m : 0.0;
+  sample.contact_area_m2 = k.geometry.contact_area_m2;
+  sample.contact_triangles = k.geometry.num_contact_triangles;
   return sample;
 }
 

@@ -43,7 +43,9 @@ struct LigamentSample {
 struct TmjSample {
   SimTK::Vec3 force_on_mandible_G_N{0};
   SimTK::Vec3 contact_point_G_m{0};   ///< where the force acts (0 without contact)
-  double penetration_m = 0;
+  double penetration_m = 0;           ///< the deepest point's
+  double contact_area_m2 = 0;         ///< the articular surface's area in contact
+  int contact_triangles = 0;          ///< its triangles in the distributed contact
 };
 
 class JawSystem {
