@@ -164,7 +164,8 @@ bool BackwardEulerStepper::tryNewton(double h) {
     }
     // Newton with a stale Jacobian (a contact made since it was formed) can run away: when the
     // residual does not fall, form the Jacobian afresh at the current iterate and redo the
-    // update; with a fresh one, halve the update until the residual falls. While z still
+    // update; with a fresh one, halve the u-update until the residual falls (the z-update is
+    // exact for activations and always taken whole). While z still
     // moves, the u-residual also answers to the z update (activations drive the muscles),
     // which the u-Jacobian leaves out: such steps are taken whole (block Gauss–Seidel; z
     // settles in one or two of them, its dynamics being independent of q and u).
@@ -188,7 +189,6 @@ bool BackwardEulerStepper::tryNewton(double h) {
     for (int halving = 0; halving < 5 && !(trial_residual < residual); ++halving) {
       const double scale = std::ldexp(1.0, -(halving + 1));
       for (int i = 0; i < nu; ++i) trial_u[i] = u[i] + scale * du[i];
-      for (int i = 0; i < nz; ++i) trial_z[i] = z[i] + scale * dz[i];
       trial_residual = calcResidual(trial_u, trial_z, h, &trial_r_u, &trial_r_z);
     }
     if (!std::isfinite(trial_residual)) return false;
