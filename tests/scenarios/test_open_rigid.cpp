@@ -17,6 +17,7 @@ TEST(OpenRigid, OpensMoreThan20mmWithTheCondylesGlidingForward) {
   const auto scenario = jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile("open"));
   const jawsim::plugin::run::RunResult result = scenario_test::runStarter(scenario, "open");
   ASSERT_TRUE(result.completed) << result.summary.dump();
+  EXPECT_LT(number(result.summary, "step_cuts"), 20) << "the implicit steps should converge";
   const double gap = number(result.summary, "max_interincisal_gap_m");
   EXPECT_GT(gap, 0.020);
   EXPECT_LT(gap, 0.060) << "beyond any physiological opening";

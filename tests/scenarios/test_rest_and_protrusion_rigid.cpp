@@ -32,6 +32,8 @@ TEST(ProtrusionRigid, BringsTheIncisorForward) {
   const auto scenario = jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile("protrude"));
   const auto result = scenario_test::runStarter(scenario, "protrude");
   ASSERT_TRUE(result.completed) << result.summary.dump();
+  // The implicit steps converge: hardly any step is cut (a stalled Newton once cut 1372).
+  EXPECT_LT(number(result.summary, "step_cuts"), 20);
   const auto states = jawsim::plugin::output::readStoFile(
       std::filesystem::path(JAWSIM_BINARY_DIR) / "test-output/scenarios/protrude/states.sto");
   const int y = states.findColumn("incisor_y_m");
