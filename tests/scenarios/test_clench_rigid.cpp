@@ -9,14 +9,14 @@
 #include "jawsim/plugin/integrate/backward_euler_stepper.h"
 #include "jawsim/plugin/model/model_loader.h"
 #include "jawsim/plugin/muscle/excitation_source.h"
+#include "jawsim/plugin/simbody_conversions.h"
 #include "jawsim/plugin/system/jaw_system.h"
 #include "scenario_test_support.h"
 
 namespace {
 
 using jawsim::plugin::system::JawSystem;
-
-SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+using jawsim::plugin::toVec3;
 
 TEST(ClenchRigid, StopsAtOcclusionAndTheBiteForceBalancesMusclesAndJoints) {
   SKIP_WITHOUT_CONVERTED_MODEL();

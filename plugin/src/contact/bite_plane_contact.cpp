@@ -1,14 +1,9 @@
 #include "jawsim/plugin/contact/bite_plane_contact.h"
 
 #include "jawsim/fem_disk/core/error.h"
+#include "jawsim/plugin/simbody_conversions.h"
 
 namespace jawsim::plugin::contact {
-namespace {
-
-SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-
-}  // namespace
-
 namespace internal {
 
 class BitePlaneContactImpl : public SimTK::Force::Custom::Implementation {

@@ -7,12 +7,10 @@
 #include <Eigen/Geometry>
 
 #include "jawsim/fem_disk/core/error.h"
+#include "jawsim/plugin/simbody_conversions.h"
 
 namespace jawsim::plugin::contact {
 namespace {
-
-SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
 // The per-triangle data of the quadrature, computed once in the surface body frame.
 struct TriangleData {

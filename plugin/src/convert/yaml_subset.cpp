@@ -282,30 +282,43 @@ bool quoteOpensAt(const std::string& s, std::size_t i) {
   return token == ':' || token == ',' || token == '[' || token == '{' || token == '-';
 }
 
+/// Moves the quote state `quote` (0 outside quotes, else the open quote character) over s[i]; on an
+/// escape (`\x` in double quotes, `''` in single quotes) it also steps `i` over the escaped character.
+/// Returns true when s[i] is plain text outside any quote (neither quoted nor an opening quote), so that
+/// the caller may read it as syntax. Shared by the scanners below so they agree on what is quoted.
+bool stepOutsideQuotes(const std::string& s, std::size_t& i, char& quote) {
+  const char c = s[i];
+  if (quote == '"') {
+    if (c == '\\') {
+      ++i;
+    } else if (c == '"') {
+      quote = 0;
+    }
+    return false;
+  }
+  if (quote == '\'') {
+    if (c == '\'') {
+      if (i + 1 < s.size() && s[i + 1] == '\'') {
+        ++i;
+      } else {
+        quote = 0;
+      }
+    }
+    return false;
+  }
+  if ((c == '"' || c == '\'') && quoteOpensAt(s, i)) {
+    quote = c;
+    return false;
+  }
+  return true;
+}
+
 /// Removes a `#` comment (at the start or after a space, outside quotes) and trailing spaces.
 std::string stripComment(const std::string& s) {
   char quote = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
-    const char c = s[i];
-    if (quote == '"') {
-      if (c == '\\') {
-        ++i;
-      } else if (c == '"') {
-        quote = 0;
-      }
-    } else if (quote == '\'') {
-      if (c == '\'') {
-        if (i + 1 < s.size() && s[i + 1] == '\'') {
-          ++i;
-        } else {
-          quote = 0;
-        }
-      }
-    } else if ((c == '"' || c == '\'') && quoteOpensAt(s, i)) {
-      quote = c;
-    } else if (c == '#' && (i == 0 || isSpace(s[i - 1]))) {
-      return trim(s.substr(0, i));
-    }
+    if (!stepOutsideQuotes(s, i, quote)) continue;
+    if (s[i] == '#' && (i == 0 || isSpace(s[i - 1]))) return trim(s.substr(0, i));
   }
   return trim(s);
 }
@@ -315,24 +328,9 @@ int flowDepth(const std::string& s) {
   int depth = 0;
   char quote = 0;
   for (std::size_t i = 0; i < s.size(); ++i) {
+    if (!stepOutsideQuotes(s, i, quote)) continue;
     const char c = s[i];
-    if (quote == '"') {
-      if (c == '\\') {
-        ++i;
-      } else if (c == '"') {
-        quote = 0;
-      }
-    } else if (quote == '\'') {
-      if (c == '\'') {
-        if (i + 1 < s.size() && s[i + 1] == '\'') {
-          ++i;
-        } else {
-          quote = 0;
-        }
-      }
-    } else if ((c == '"' || c == '\'') && quoteOpensAt(s, i)) {
-      quote = c;
-    } else if (c == '[' || c == '{') {
+    if (c == '[' || c == '{') {
       ++depth;
     } else if (c == ']' || c == '}') {
       --depth;

@@ -145,6 +145,15 @@ bool BackwardEulerStepper::tryNewton(double h) {
     fresh_jacobian = true;
   }
   SimTK::Vector trial_u(nu), trial_z(nz);
+  // Makes the trial iterate, whose residuals are in trial_r_u / trial_r_z, the current one.
+  const auto takeTrial = [&](double trial_residual) {
+    u = trial_u;
+    z = trial_z;
+    r_u.swap(trial_r_u);
+    r_z.swap(trial_r_z);
+    residual = trial_residual;
+    fresh_jacobian = false;
+  };
   for (int iteration = 1; iteration <= settings_.max_iterations; ++iteration) {
     ++stats_.newton_iterations;
     const Eigen::VectorXd du = -jacobian_lu_.solve(r_u);
@@ -172,12 +181,7 @@ bool BackwardEulerStepper::tryNewton(double h) {
     const bool z_settled =
         max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial_z);
     if (!z_settled && std::isfinite(trial_residual)) {
-      u = trial_u;
-      z = trial_z;
-      r_u.swap(trial_r_u);
-      r_z.swap(trial_r_z);
-      residual = trial_residual;
-      fresh_jacobian = false;
+      takeTrial(trial_residual);
       continue;
     }
     if (!(trial_residual < residual) && !fresh_jacobian) {
@@ -192,12 +196,7 @@ bool BackwardEulerStepper::tryNewton(double h) {
       trial_residual = calcResidual(trial_u, trial_z, h, &trial_r_u, &trial_r_z);
     }
     if (!std::isfinite(trial_residual)) return false;
-    u = trial_u;
-    z = trial_z;
-    r_u.swap(trial_r_u);
-    r_z.swap(trial_r_z);
-    residual = trial_residual;
-    fresh_jacobian = false;
+    takeTrial(trial_residual);
   }
   jacobian_valid_ = false;
   return false;

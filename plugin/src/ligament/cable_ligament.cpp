@@ -4,15 +4,12 @@
 #include <limits>
 #include <sstream>
 
-
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/plugin/ligament/cylinder_wrap_geometry.h"
+#include "jawsim/plugin/simbody_conversions.h"
 
 namespace jawsim::plugin::ligament {
 namespace {
-
-SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-Eigen::Vector3d toEigen(const SimTK::Vec3& v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
 // Lift-off tolerance relative to the radius: below it the Simbody path is not trusted.
 constexpr double kLiftOffTolerance = 1e-6;

@@ -1,6 +1,7 @@
 #include "jawsim/plugin/ligament/segmented_ligament.h"
 
 #include "jawsim/fem_disk/core/error.h"
+#include "jawsim/plugin/simbody_conversions.h"
 
 namespace jawsim::plugin::ligament {
 namespace internal {
@@ -90,8 +91,7 @@ internal::SegmentedLigamentImpl* makeImpl(const model::JawModel& model, int liga
     JAWSIM_THROW_UNLESS(point.body >= 0 && point.body < static_cast<int>(mobilized_bodies.size()), where,
                         "names body index " + std::to_string(point.body) + ", which is out of range",
                         "pass one mobilized body per model body");
-    stations.push_back({mobilized_bodies[point.body],
-                        SimTK::Vec3(point.p_B_m.x(), point.p_B_m.y(), point.p_B_m.z())});
+    stations.push_back({mobilized_bodies[point.body], toVec3(point.p_B_m)});
   }
   return new internal::SegmentedLigamentImpl(ligament.name, LigamentLaw::fromModel(ligament), std::move(stations));
 }

@@ -4,6 +4,7 @@
 
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/plugin/muscle/muscle_law.h"
+#include "jawsim/plugin/simbody_conversions.h"
 
 namespace jawsim::plugin::muscle {
 namespace internal {
@@ -12,8 +13,6 @@ using SimTK::State;
 using SimTK::Vec3;
 
 namespace {
-Vec3 toVec3(const Eigen::Vector3d& v) { return Vec3(v[0], v[1], v[2]); }
-
 // Below this length the line of action is undefined (the stations coincide); no force is
 // applied there. Far below any muscle's length (centimetres).
 constexpr double kMinLength_m = 1e-12;

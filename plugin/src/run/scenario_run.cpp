@@ -18,6 +18,7 @@
 #include "jawsim/plugin/output/run_recorder.h"
 #include "jawsim/plugin/output/sto_writer.h"
 #include "jawsim/plugin/scenario/excitation_schedule.h"
+#include "jawsim/plugin/simbody_conversions.h"
 #include "jawsim/plugin/system/jaw_system.h"
 
 namespace jawsim::plugin::run {
@@ -88,17 +89,12 @@ void applyMandibleOffset(const system::JawSystem& jaw, const scenario::MandibleO
   const SimTK::MobilizedBody& mandible = jaw.getMobilizedBody(model.mandible);
   jaw.getSystem().realize(*state, SimTK::Stage::Position);
   const SimTK::Transform X_GB0 = mandible.getBodyTransform(*state);
-  const Eigen::Vector3d p0(X_GB0.p()[0], X_GB0.p()[1], X_GB0.p()[2]);
+  const Eigen::Vector3d p0 = toEigen(X_GB0.p());
   const Eigen::Vector3d c = offset.rotation_center_G_m.value_or(p0);
   const Eigen::Matrix3d R =
       Eigen::AngleAxisd(offset.rotation_angle_rad, offset.rotation_axis_G).toRotationMatrix();
   const Eigen::Vector3d p1 = c + R * (p0 - c) + offset.translation_G_m;
-  SimTK::Mat33 R_sim;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) R_sim(i, j) = R(i, j);
-  }
-  const SimTK::Transform X_GB1(SimTK::Rotation(R_sim, true) * X_GB0.R(),
-                               SimTK::Vec3(p1.x(), p1.y(), p1.z()));
+  const SimTK::Transform X_GB1(SimTK::Rotation(toMat33(R), true) * X_GB0.R(), toVec3(p1));
   // The Free mobilizer's q = 0 is the initial pose, so q must fit X_GB0⁻¹·X_GB1.
   mandible.setQToFitTransform(*state, ~X_GB0 * X_GB1);
   jaw.getSystem().realize(*state, SimTK::Stage::Position);

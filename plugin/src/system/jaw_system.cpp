@@ -3,20 +3,11 @@
 #include <cmath>
 
 #include "jawsim/fem_disk/core/error.h"
+#include "jawsim/plugin/simbody_conversions.h"
 #include "jawsim/plugin/system/body_damping.h"
 
 namespace jawsim::plugin::system {
 namespace {
-
-SimTK::Vec3 toVec3(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
-
-SimTK::Mat33 toMat33(const Eigen::Matrix3d& m) {
-  SimTK::Mat33 out;
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) out(i, j) = m(i, j);
-  }
-  return out;
-}
 
 /// Mass properties about the body origin (Simbody's convention) from the model's COM-centred
 /// inertia (the loader has checked it is SPD and obeys the triangle inequalities).

@@ -20,7 +20,9 @@
 #include <gtest/gtest.h>
 
 #include "jawsim/fem_disk/core/error.h"
+#include "fem_disk/geometry/surface_builders.h"
 #include "jawsim/fem_disk/mesh/sphere_surface.h"
+#include "jawsim/plugin/simbody_conversions.h"
 #include "support/finite_difference.h"
 
 namespace jawsim::plugin::contact {
@@ -32,25 +34,7 @@ constexpr double kMass = 0.2, kG = 9.81, kRadius = 0.005;
 constexpr double kPi = 3.14159265358979323846;
 
 // A flat square patch [−half, half]² in z = 0 of n×n cells, two triangles each, normals +z.
-fem::TriMesh makeFlatPatch(double half, int n) {
-  fem::TriMesh mesh;
-  mesh.vertices.resize(3, (n + 1) * (n + 1));
-  for (int j = 0; j <= n; ++j) {
-    for (int i = 0; i <= n; ++i) {
-      mesh.vertices.col(j * (n + 1) + i) = Vector3d(-half + 2 * half * i / n, -half + 2 * half * j / n, 0);
-    }
-  }
-  mesh.triangles.resize(3, 2 * n * n);
-  int t = 0;
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      const int v00 = j * (n + 1) + i, v10 = v00 + 1, v01 = v00 + n + 1, v11 = v01 + 1;
-      mesh.triangles.col(t++) = Eigen::Vector3i(v00, v10, v11);
-      mesh.triangles.col(t++) = Eigen::Vector3i(v00, v11, v01);
-    }
-  }
-  return mesh;
-}
+fem::TriMesh makeFlatPatch(double half, int n) { return test::makeGrid(n, n, -half, half, -half, half, 0); }
 
 // An icosphere with its triangles reversed: normals into the cavity.
 fem::TriMesh makeCavity(const Vector3d& semi_axes, int subdivisions) {
@@ -96,13 +80,12 @@ struct Rig {
 
   /// The sphere centre at p, at rest; realized to Velocity.
   void place(const Vector3d& p) {
-    mandible.setQToFitTranslation(state, SimTK::Vec3(p.x(), p.y(), p.z()));
+    mandible.setQToFitTranslation(state, toVec3(p));
     mandible.setU(state, SimTK::Vec6(0));
     system.realize(state, SimTK::Stage::Velocity);
   }
   Vector3d force() const {
-    const SimTK::Vec3 f = contact.getForceOnMandibleInGround(state);
-    return Vector3d(f[0], f[1], f[2]);
+    return toEigen(contact.getForceOnMandibleInGround(state));
   }
 
   SimTK::MultibodySystem system;
@@ -114,9 +97,6 @@ struct Rig {
   TmjSphereMeshContact contact;
   SimTK::State state;
 };
-
-SimTK::Vec3 toVec3(const Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
-Vector3d toEigen(const SimTK::Vec3& v) { return Vector3d(v[0], v[1], v[2]); }
 
 // The continuous model on an infinite plane, e = 1: F(δ) = π·k·(R − δ)·δ² (the integral of
 // k·(R − d)·(R − δ)/d over the disc where d < R), and V(δ) = π·k·(R·δ³/3 − δ⁴/4).

@@ -14,6 +14,7 @@
 
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/plugin/ligament/cylinder_wrap_geometry.h"
+#include "jawsim/plugin/simbody_conversions.h"
 
 namespace jawsim::plugin::ligament {
 namespace {
@@ -78,8 +79,6 @@ struct Rig {
   SimTK::MobilizedBody::Free mandible;
   std::vector<SimTK::MobilizedBody> bodies;
 };
-
-SimTK::Vec3 toVec3(const Vector3d& v) { return SimTK::Vec3(v.x(), v.y(), v.z()); }
 
 // Simbody 3.7 solves the wrapped path to about 6e-7 of its length (measured: 2.6e-8 m of
 // 0.045 m) with a wrap arc of tens of degrees; its path errors converge to 1e-11, so this is the
@@ -225,8 +224,7 @@ TEST(CableLigament, WrapsOnTheSideTheInitialPathPassesAndAlongAnyAxis) {
   // In S (z along the axis) by hand: x_S, y_S span the cross-section.
   const SimTK::Rotation R_GS(SimTK::UnitVec3(toVec3(axis)), SimTK::ZAxis);
   const auto toS = [&](const Vector3d& p_G) {
-    const SimTK::Vec3 v = ~R_GS * toVec3(p_G - center);
-    return Vector3d(v[0], v[1], v[2]);
+    return toEigen(~R_GS * toVec3(p_G - center));
   };
   const WrapSide side = calcShorterWrapSide(toS(origin), toS(end));
   const double expected = calcWrappedLength(toS(origin), toS(end), 0.008, side);

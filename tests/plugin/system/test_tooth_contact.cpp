@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "fem_disk/geometry/surface_builders.h"
 #include "jawsim/plugin/integrate/backward_euler_stepper.h"
 #include "jawsim/plugin/muscle/excitation_source.h"
 #include "jawsim/plugin/system/jaw_system.h"
@@ -15,25 +16,7 @@ using jawsim::plugin::model::JawModel;
 using jawsim::plugin::system::JawSystem;
 
 /// An 80 mm square at height z_m in the skull frame, split into n × n × 2 triangles, normals +z.
-jawsim::fem::TriMesh makeFloor(double z_m, int n) {
-  jawsim::fem::TriMesh mesh;
-  mesh.vertices.resize(3, (n + 1) * (n + 1));
-  for (int j = 0; j <= n; ++j) {
-    for (int i = 0; i <= n; ++i) {
-      mesh.vertices.col(j * (n + 1) + i) = Eigen::Vector3d(-0.04 + 0.08 * i / n, -0.10 + 0.08 * j / n, z_m);
-    }
-  }
-  mesh.triangles.resize(3, 2 * n * n);
-  int t = 0;
-  for (int j = 0; j < n; ++j) {
-    for (int i = 0; i < n; ++i) {
-      const int a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
-      mesh.triangles.col(t++) = Eigen::Vector3i(a, b, d);
-      mesh.triangles.col(t++) = Eigen::Vector3i(a, d, c);
-    }
-  }
-  return mesh;
-}
+jawsim::fem::TriMesh makeFloor(double z_m, int n) { return jawsim::test::makeGrid(n, n, -0.04, 0.04, -0.10, -0.02, z_m); }
 
 /// The mandible above a floor 1 mm below its three teeth, which touch down under gravity.
 JawModel makeTripod() {
