@@ -122,8 +122,9 @@ bool BackwardEulerStepper::tryStep(double h) {
     accepted = false;
   }
   if (!accepted) {
-    // Wild iterates may have left discrete variables of the trial state (a cable path's
-    // continuation data) in a bad state: start the retry from a fresh copy of the last step.
+    // Wild iterates may have left discrete variables of the trial state (in a system that has
+    // them, e.g. a cable path's continuation data) in a bad state: start the retry from a
+    // fresh copy of the last step.
     trial_ = state_;
     jacobian_valid_ = false;
   }

@@ -41,6 +41,11 @@
 ///  - History: Simbody starts each path solve from the previous solution held in the State
 ///    (continuation), so a realization after a large jump in q may find another geodesic.
 /// Paths with via points only are exact (sum of the segment lengths) and conserve energy.
+///
+/// Use in jawsim: JawSystem makes a CableLigament only for a ligament with a wrap cylinder;
+/// via-point-only ligaments are SegmentedLigament (segmented_ligament.h), a pure function of
+/// the state. Simbody refreshes the cable path's data in its integrators' step handling, so
+/// scenario runs refuse a model with wrap cylinders under backward Euler (run/scenario_run.cpp).
 
 #include <string>
 #include <vector>

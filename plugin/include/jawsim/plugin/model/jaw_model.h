@@ -99,8 +99,9 @@ struct WrapCylinder {
   double radius_m = 0;
 };
 
-/// A tension-only ligament between rigid bodies, along a Simbody CablePath:
-/// points[0] → via points … → points.back(), optionally over one wrap cylinder.
+/// A tension-only ligament between rigid bodies: points[0] → via points … → points.back(),
+/// optionally over one wrap cylinder (JawSystem makes it a ligament::SegmentedLigament, or a
+/// ligament::CableLigament on a Simbody CablePath when it has a wrap cylinder).
 /// Law: linear above the rest length, or with a Blankevoort (1991) quadratic toe region
 /// when `toe_strain` > 0; damping acts only while taut.
 struct Ligament {

@@ -3,8 +3,9 @@
 /// JawSystem: the Simbody MultibodySystem built from a JawModel (DESIGN.md, "plugin/system"):
 /// the skull is Ground, the mandible a Free mobilizer whose q = 0 is the model's initial pose,
 /// other bodies welded (or free), and one Force::Custom per force concept: gravity, body
-/// damping, muscles with their activation states, ligaments (CablePath), the rigid TMJ
-/// contacts and the bite planes. The model is shared and never modified.
+/// damping, muscles with their activation states, ligaments (SegmentedLigament through via
+/// points; CableLigament, a Simbody CablePath, over a wrap cylinder), the rigid TMJ contacts,
+/// the bite planes and the tooth contacts. The model is shared and never modified.
 ///
 /// Measurements for outputs are SI and in the world frame G; each needs the state realized to
 /// the stage named in its comment.
