@@ -55,12 +55,14 @@ class BorderedSolver {
   /// border.
   void solve(const Eigen::VectorXd& f, const Eigen::VectorXd& g, Eigen::VectorXd* x, Eigen::VectorXd* y);
 
+  /// n, the FE unknowns, and m, the border (rigid) unknowns, of the current border.
   int numFemDofs() const { return static_cast<int>(Z_.rows()); }
   int numBorderDofs() const { return static_cast<int>(C_size_); }
   /// S = C − E A⁻¹ B of the current border.
   const Eigen::MatrixXd& getSchurComplement() const { return S_; }
   /// LAPACK-style reciprocal condition estimate of S (1 for m = 0).
   double getSchurReciprocalCondition() const { return rcond_; }
+  /// The sparse Cholesky factor of A (e.g. to solve with A alone between border updates).
   CholmodSolver& updFemSolver() { return cholmod_; }
 
  private:

@@ -30,6 +30,7 @@ class DistributedAttachment {
   /// The attachment with uniform weights 1/n (the arithmetic mean of the nodes).
   static DistributedAttachment makeUniform(std::vector<int> nodes, int num_mesh_nodes, const std::string& where);
 
+  /// The attached nodes (mesh indices) and their weights (Σ = 1), in the given order.
   int numNodes() const { return static_cast<int>(nodes_.size()); }
   const std::vector<int>& getNodes() const { return nodes_; }
   const std::vector<double>& getWeights() const { return weights_; }

@@ -36,6 +36,7 @@ class YamlNode {
  public:
   enum class Kind { kNull, kScalar, kSequence, kMapping };
 
+  /// What the node is; the is* tests below ask the same one kind at a time.
   Kind getKind() const { return kind_; }
   bool isNull() const { return kind_ == Kind::kNull; }
   bool isScalar() const { return kind_ == Kind::kScalar; }

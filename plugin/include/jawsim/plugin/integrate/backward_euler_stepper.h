@@ -29,19 +29,21 @@ struct BackwardEulerSettings {
   double min_step_s = 1e-7;          ///< the smallest step a cut may reach
   double velocity_tolerance = 1e-9;  ///< Newton stops when ‖Δu‖∞ ≤ this + rel·‖u‖∞ (m/s, rad/s)
   double relative_tolerance = 1e-7;  ///< rel
-  int max_iterations = 12;
+  int max_iterations = 12;           ///< Newton iterations per step before the step is cut
 };
 
 struct BackwardEulerStats {
   long long steps = 0;               ///< completed steps (cut steps count each piece)
-  long long newton_iterations = 0;
-  long long jacobian_updates = 0;
-  long long step_cuts = 0;
+  long long newton_iterations = 0;   ///< over all steps, failed ones included
+  long long jacobian_updates = 0;    ///< finite-difference Jacobians formed
+  long long step_cuts = 0;           ///< steps that failed and were halved
   long long realizations = 0;        ///< realize(Acceleration) calls
 };
 
 class BackwardEulerStepper {
  public:
+  /// A stepper for `system` (which must outlive it) with `settings` (steps and the iteration
+  /// limit must be positive: asserted); call initialize before stepTo.
   BackwardEulerStepper(const SimTK::MultibodySystem& system, const BackwardEulerSettings& settings);
 
   /// Starts from `state` (copied).
@@ -50,6 +52,7 @@ class BackwardEulerStepper {
   void stepTo(double time_s);
   /// The current state, realized to Acceleration.
   const SimTK::State& getState() const { return state_; }
+  /// Counters since the last initialize (steps, Newton iterations, Jacobians, cuts, realizations).
   const BackwardEulerStats& getStats() const { return stats_; }
 
  private:

@@ -39,7 +39,9 @@ class SegmentedLigament : public SimTK::Force::Custom {
                     int ligament_index, const std::vector<SimTK::MobilizedBody>& mobilized_bodies);
   SegmentedLigament() = default;
 
+  /// The model ligament's name.
   const std::string& getName() const;
+  /// The tension law (stiffness, rest length, damping, toe strain).
   const LigamentLaw& getLaw() const;
   /// Path length l [m]; state realized to Position.
   double getLength(const SimTK::State& state) const;

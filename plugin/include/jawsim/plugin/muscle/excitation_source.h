@@ -12,6 +12,7 @@ namespace jawsim::plugin::muscle {
 /// trial times out of order and repeat steps.
 class ExcitationSource {
  public:
+  /// Virtual: sources are shared through base pointers (JawSystem, MuscleActivations).
   virtual ~ExcitationSource();
 
   /// Writes u_i(t) [-] for every model muscle i into `excitations`, resized to the number of
@@ -26,6 +27,7 @@ class ConstantExcitation final : public ExcitationSource {
   /// `excitations`: u_i [-] for each model muscle i.
   explicit ConstantExcitation(std::vector<double> excitations);
 
+  /// The constants given at construction, whatever `time_s`.
   void calcExcitations(double time_s, std::vector<double>* excitations) const override;
 
  private:

@@ -63,6 +63,7 @@ class MuscleActivations : public SimTK::Force::Custom {
 
   /// Holds all activations constant (ZDot = 0) while `frozen`; invalidates Stage::Instance.
   void setFrozen(SimTK::State& state, bool frozen) const;
+  /// Whether setFrozen(state, true) is in effect (false by default).
   bool isFrozen(const SimTK::State& state) const;
 
   /// The index of a_i in the system's Z vector (State::getZ()); requires Stage::Model.

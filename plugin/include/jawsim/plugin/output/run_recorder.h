@@ -28,6 +28,8 @@ struct RecordedTables {
 
 class RunRecorder {
  public:
+  /// Sets up the column labels of the tables `tables` enables from `system`'s model; `system`
+  /// must outlive the recorder.
   RunRecorder(const system::JawSystem& system, RecordedTables tables);
 
   /// Appends one row to every table from `state`, realized to Acceleration (so that the
@@ -43,6 +45,8 @@ class RunRecorder {
   /// max TMJ reaction per side, final condyle displacement per side.
   void addSummaryKeys(JsonValue* summary) const;
 
+  /// The tables recorded so far (states.sto, muscles.sto, ligaments.sto, contact.sto; see
+  /// docs/scenario-format.md); a disabled table stays empty.
   const StoTable& getStates() const { return states_; }
   const StoTable& getMuscles() const { return muscles_; }
   const StoTable& getLigaments() const { return ligaments_; }
@@ -50,7 +54,9 @@ class RunRecorder {
   /// Rows recorded so far and the time of the last one [s] (0 before any).
   long long getNumSamples() const { return num_samples_; }
   double getLastTime() const { return last_time_s_; }
+  /// The largest inter-incisal gap recorded [m] (0 before any row).
   double getMaxInterincisalGap() const { return max_gap_m_; }
+  /// The largest total bite force recorded, bite planes plus tooth contacts [N].
   double getMaxBiteForce() const { return max_bite_force_N_; }
 
  private:

@@ -33,6 +33,7 @@ class ExcitationSchedule {
   ExcitationSchedule(const std::vector<ExcitationSpec>& excitations, int num_muscles,
                      const TargetResolver& resolve);
 
+  /// The number of model muscles the schedule was made for.
   int getNumMuscles() const { return num_muscles_; }
 
   /// The excitations at `time_s` [s], one per muscle, each in [0, 1] (summed, then clamped; see

@@ -15,9 +15,12 @@ class BodyDamping : public SimTK::Force::Custom::Implementation {
   BodyDamping(const SimTK::MobilizedBody& body, double linear_Ns_per_m,
               double angular_Nms_per_rad);
 
+  /// Adds the moment −c_r·ω_GB and the force −c·v_GB at the body origin (both in G) to
+  /// `body_forces`; state realized to Velocity.
   void calcForce(const SimTK::State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces,
                  SimTK::Vector& mobility_forces) const override;
+  /// 0 [J]: damping stores no energy.
   SimTK::Real calcPotentialEnergy(const SimTK::State& state) const override;
 
  private:

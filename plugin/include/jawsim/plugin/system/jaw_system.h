@@ -58,7 +58,9 @@ class JawSystem {
   JawSystem(const JawSystem&) = delete;
   JawSystem& operator=(const JawSystem&) = delete;
 
+  /// The model the system was built from.
   const model::JawModel& getModel() const { return *model_; }
+  /// The Simbody system (realize, integrate) and its matter subsystem.
   const SimTK::MultibodySystem& getSystem() const { return system_; }
   SimTK::MultibodySystem& updSystem() { return system_; }
   const SimTK::SimbodyMatterSubsystem& getMatter() const { return matter_; }
@@ -73,6 +75,8 @@ class JawSystem {
   SimTK::Vec3 findMarkerLocationInGround(const SimTK::State& state, int marker) const;
   /// |lower − upper incisor marker| [m]; 0 when the model names no incisor markers (Position).
   double calcInterincisalGap(const SimTK::State& state) const;
+  /// The outputs of model muscle `muscle`, ligament `ligament` and TMJ contact `contact` (indices
+  /// into the model's lists; SI, see the sample structs); state realized to Velocity.
   MuscleSample calcMuscleSample(const SimTK::State& state, int muscle) const;
   LigamentSample calcLigamentSample(const SimTK::State& state, int ligament) const;
   TmjSample calcTmjSample(const SimTK::State& state, int contact) const;
@@ -81,6 +85,7 @@ class JawSystem {
   /// The magnitude of a tooth contact's force on the jaw, ≥ 0 [N] (Velocity).
   double calcToothForce(const SimTK::State& state, int contact) const;
 
+  /// The muscles' activation states (a_i in Z; set initial activations through it).
   const muscle::MuscleActivations& getActivations() const { return activations_; }
 
   /// Whether some ligament wraps over a cylinder, i.e. follows a Simbody CablePath, whose path
