@@ -1,29 +1,13 @@
 #include "extension_element.h"
 
-#include <cstring>
-
 #include <tinyxml2.h>
 
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/plugin/xml/strict_xml.h"
 
 namespace jawsim::plugin::model::internal {
-namespace {
-
-std::string joinNames(std::initializer_list<const char*> names) {
-  std::string joined;
-  for (const char* name : names) joined += std::string(joined.empty() ? "" : ", ") + name;
-  return joined.empty() ? "(none)" : joined;
-}
-
-bool contains(std::initializer_list<const char*> names, const char* name) {
-  for (const char* candidate : names) {
-    if (std::strcmp(candidate, name) == 0) return true;
-  }
-  return false;
-}
-
-}  // namespace
+using xml::isNameIn;
+using xml::joinNames;
 
 void ExtensionContext::warnOrFail(const std::string& where, const std::string& problem,
                                   const std::string& fix) const {
@@ -54,7 +38,7 @@ void ExtensionElement::failAttribute(const char* attribute, const std::string& p
 
 void ExtensionElement::checkAttributes(std::initializer_list<const char*> known) const {
   for (const tinyxml2::XMLAttribute* a = element_->FirstAttribute(); a != nullptr; a = a->Next()) {
-    if (!contains(known, a->Name())) {
+    if (!isNameIn(known, a->Name())) {
       context_->warnOrFail(where(), std::string("unknown attribute '") + a->Name() + "'",
                            "remove it or correct its spelling; <" + tag() + "> takes " + joinNames(known));
     }
@@ -64,7 +48,7 @@ void ExtensionElement::checkAttributes(std::initializer_list<const char*> known)
 void ExtensionElement::checkChildren(std::initializer_list<const char*> known) const {
   for (const tinyxml2::XMLNode* node = element_->FirstChild(); node != nullptr; node = node->NextSibling()) {
     if (const tinyxml2::XMLElement* child = node->ToElement()) {
-      if (!contains(known, child->Name())) {
+      if (!isNameIn(known, child->Name())) {
         const ExtensionElement unknown(child, context_);
         context_->warnOrFail(unknown.where(),
                              "unknown element <" + unknown.tag() + "> inside <" + tag() + ">",
@@ -92,7 +76,7 @@ std::string ExtensionElement::getString(const char* attribute, const std::string
 
 std::string ExtensionElement::getChoice(const char* attribute, std::initializer_list<const char*> choices) const {
   const std::string value = getString(attribute);
-  if (!contains(choices, value.c_str())) {
+  if (!isNameIn(choices, value.c_str())) {
     failAttribute(attribute, "is '" + value + "'", "use one of: " + joinNames(choices));
   }
   return value;

@@ -14,8 +14,6 @@ namespace jawsim::plugin::xml {
 
 using fem::InputError;
 
-namespace {
-
 std::string joinNames(std::initializer_list<const char*> names) {
   std::string joined;
   for (const char* name : names) {
@@ -25,14 +23,12 @@ std::string joinNames(std::initializer_list<const char*> names) {
   return joined.empty() ? "(none)" : joined;
 }
 
-bool contains(std::initializer_list<const char*> names, const char* name) {
+bool isNameIn(std::initializer_list<const char*> names, const char* name) {
   for (const char* candidate : names) {
     if (std::strcmp(candidate, name) == 0) return true;
   }
   return false;
 }
-
-}  // namespace
 
 std::optional<double> parseFiniteDouble(const std::string& text) {
   const char* begin = text.data();
@@ -150,7 +146,7 @@ void StrictElement::failAttribute(const char* attribute, const std::string& prob
 void StrictElement::checkAttributes(std::initializer_list<const char*> allowed) const {
   for (const tinyxml2::XMLAttribute* attribute = element_->FirstAttribute(); attribute != nullptr;
        attribute = attribute->Next()) {
-    if (!contains(allowed, attribute->Name())) {
+    if (!isNameIn(allowed, attribute->Name())) {
       fail(std::string("unknown attribute '") + attribute->Name() + "'",
            "use one of the attributes allowed on <" + name() + ">: " + joinNames(allowed));
     }
@@ -162,7 +158,7 @@ void StrictElement::checkChildren(std::initializer_list<const char*> allowed,
   for (const tinyxml2::XMLNode* node = element_->FirstChild(); node != nullptr;
        node = node->NextSibling()) {
     if (const tinyxml2::XMLElement* child = node->ToElement()) {
-      if (!contains(allowed, child->Name())) {
+      if (!isNameIn(allowed, child->Name())) {
         StrictElement(document_, child, display_name_)
             .fail("unknown element <" + std::string(child->Name()) + "> inside <" + name() + ">",
                   "use one of the elements allowed in <" + name() + ">: " + joinNames(allowed));
@@ -199,7 +195,7 @@ std::string StrictElement::getString(const char* attribute,
 std::string StrictElement::getChoice(const char* attribute,
                                      std::initializer_list<const char*> choices) const {
   const std::string value = getString(attribute);
-  if (!contains(choices, value.c_str())) {
+  if (!isNameIn(choices, value.c_str())) {
     failAttribute(attribute, "is '" + value + "', which is not allowed",
                   "use one of: " + joinNames(choices));
   }

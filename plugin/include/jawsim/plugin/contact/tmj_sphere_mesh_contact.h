@@ -73,7 +73,7 @@ struct TmjContactGeometry {
   int num_contact_triangles = 0;       ///< triangles in the sum
   double contact_area_m2 = 0;          ///< Σ A_t over the contributing triangles [m²]
   /// The largest δ_t = R − d_t over the triangles within R of C that C is in front of: > 0 in
-  /// contact, ≤ 0 when near but clear, −∞ when no such triangle (the old "no triangle" value).
+  /// contact, ≤ 0 when near but clear, −∞ when no such triangle.
   /// It is the centroid penetration, which on a mesh coarse relative to the contact patch is
   /// below the geometric penetration R − dist(C, mesh).
   double penetration_m = 0;

@@ -3,7 +3,7 @@
 /// Strict reading of XML input files (TinyXML2) for every jawsim input format: each element
 /// and attribute is checked against an allow-list, every number is parsed completely and must
 /// be finite, and every error is an InputError naming "file:line <element>" and the fix.
-/// Generic on purpose: the FE problem reader uses it now, the scenario reader will later.
+/// Generic on purpose: the model, scenario and FE problem readers all use it.
 
 #include <filesystem>
 #include <initializer_list>
@@ -116,5 +116,9 @@ std::optional<double> parseFiniteDouble(const std::string& text);
 std::optional<int> parseInt(const std::string& text);
 /// Splits on spaces, tabs, newlines and commas, dropping empty pieces.
 std::vector<std::string> splitList(const std::string& text);
+/// Whether `name` is one of `names` (an allow-list of element, attribute or choice names).
+bool isNameIn(std::initializer_list<const char*> names, const char* name);
+/// The allow-list as "a, b, c" for a message's fix, or "(none)" when it is empty.
+std::string joinNames(std::initializer_list<const char*> names);
 
 }  // namespace jawsim::plugin::xml
