@@ -4,13 +4,13 @@
 #include <cmath>
 #include <map>
 #include <set>
-#include <sstream>
 
 #include <tinyxml2.h>
 
 #include <Eigen/Geometry>
 
 #include "extension_element.h"
+#include "format_number.h"
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/geometry/triangle_bvh.h"
 #include "jawsim/fem_disk/io/mesh_files.h"
@@ -22,13 +22,6 @@ namespace {
 
 /// Two points closer than this at the initial pose are "the same point" [m].
 constexpr double kCoincidentPoints_m = 1e-9;
-
-std::string formatNumber(double value) {
-  std::ostringstream os;
-  os.precision(6);
-  os << value;
-  return os.str();
-}
 
 /// Reads one extension; holds what the element readers share.
 class ExtensionReader {

@@ -5,18 +5,15 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "format_number.h"
+
 namespace jawsim::plugin::model {
 namespace {
 
-std::string num(double value, int precision = 6) {
-  std::ostringstream os;
-  os.precision(precision);
-  os << value;
-  return os.str();
-}
+using internal::formatNumber;
 
 std::string vec(const Eigen::Vector3d& v, int precision = 6) {
-  return num(v.x(), precision) + " " + num(v.y(), precision) + " " + num(v.z(), precision);
+  return formatNumber(v.x(), precision) + " " + formatNumber(v.y(), precision) + " " + formatNumber(v.z(), precision);
 }
 
 /// A left-aligned text table with a header row; columns as wide as their widest cell.
@@ -78,9 +75,9 @@ std::string formatModelSummary(const JawModel& model) {
                      "damping [N s/m, N m s/rad]"});
     for (const Body& b : model.bodies) {
       Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(b.inertia_com_B_kgm2, Eigen::EigenvaluesOnly);
-      table.add({b.name, jointName(b.joint), bodyName(model, b.parent), num(b.mass_kg), vec(b.p_B_com_m),
+      table.add({b.name, jointName(b.joint), bodyName(model, b.parent), formatNumber(b.mass_kg), vec(b.p_B_com_m),
                  vec(solver.eigenvalues()),
-                 num(b.linear_damping_Ns_per_m) + ", " + num(b.angular_damping_Nms_per_rad)});
+                 formatNumber(b.linear_damping_Ns_per_m) + ", " + formatNumber(b.angular_damping_Nms_per_rad)});
     }
     table.print(out);
   }
@@ -93,8 +90,8 @@ std::string formatModelSummary(const JawModel& model) {
       const double length_m =
           (calcInitialPointInWorld(model, m.insertion) - calcInitialPointInWorld(model, m.origin)).norm();
       const bool peck = m.law == MuscleLaw::kPeck;
-      table.add({m.name, peck ? "peck" : "thelen", num(m.max_force_N), num(length_m), num(m.optimal_length_m),
-                 num(m.tendon_ratio), peck ? num(m.peck.max_length_m) : "-", bodyName(model, m.origin.body),
+      table.add({m.name, peck ? "peck" : "thelen", formatNumber(m.max_force_N), formatNumber(length_m), formatNumber(m.optimal_length_m),
+                 formatNumber(m.tendon_ratio), peck ? formatNumber(m.peck.max_length_m) : "-", bodyName(model, m.origin.body),
                  bodyName(model, m.insertion.body)});
     }
     table.print(out);
@@ -117,9 +114,9 @@ std::string formatModelSummary(const JawModel& model) {
         length_m += (calcInitialPointInWorld(model, l.points[k]) - calcInitialPointInWorld(model, l.points[k - 1]))
                         .norm();
       }
-      table.add({l.name, num(l.stiffness_N_per_m), num(l.rest_length_m), num(length_m), num(l.rest_length_m - length_m),
+      table.add({l.name, formatNumber(l.stiffness_N_per_m), formatNumber(l.rest_length_m), formatNumber(length_m), formatNumber(l.rest_length_m - length_m),
                  std::to_string(l.points.size()),
-                 l.has_wrap_cylinder ? "r = " + num(l.wrap_cylinder.radius_m) + " m on " +
+                 l.has_wrap_cylinder ? "r = " + formatNumber(l.wrap_cylinder.radius_m) + " m on " +
                                            bodyName(model, l.wrap_cylinder.body)
                                      : "-"});
     }
@@ -131,9 +128,9 @@ std::string formatModelSummary(const JawModel& model) {
     TextTable table({"name", "side", "condyle body", "condyle radius [m]", "surface body", "triangles",
                      "stiffness [Pa/m^e]", "exponent e", "dissipation [s/m]"});
     for (const TmjContact& t : model.tmj_contacts) {
-      table.add({t.name, t.side, bodyName(model, t.condyle_center.body), num(t.condyle_radius_m),
+      table.add({t.name, t.side, bodyName(model, t.condyle_center.body), formatNumber(t.condyle_radius_m),
                  bodyName(model, t.surface_body), std::to_string(t.surface_B_m.numTriangles()),
-                 num(t.law.stiffness), num(t.law.exponent), num(t.law.dissipation_s_per_m)});
+                 formatNumber(t.law.stiffness), formatNumber(t.law.exponent), formatNumber(t.law.dissipation_s_per_m)});
     }
     table.print(out);
   }
@@ -149,7 +146,7 @@ std::string formatModelSummary(const JawModel& model) {
       const double clearance_m =
           (R_GP * b.normal_B).dot(calcInitialPointInWorld(model, b.point) - (R_GP * b.p_B_plane_m + p_GP));
       table.add({b.name, bodyName(model, b.point.body), bodyName(model, b.plane_body), vec(b.normal_B, 4),
-                 num(clearance_m), num(b.law.stiffness), num(b.law.exponent)});
+                 formatNumber(clearance_m), formatNumber(b.law.stiffness), formatNumber(b.law.exponent)});
     }
     table.print(out);
   }
@@ -159,9 +156,9 @@ std::string formatModelSummary(const JawModel& model) {
     TextTable table({"name", "tooth body", "radius [m]", "surface body", "triangles", "stiffness [Pa/m^e]",
                      "exponent e", "dissipation [s/m]"});
     for (const ToothContact& t : model.tooth_contacts) {
-      table.add({t.name, bodyName(model, t.tooth.body), num(t.radius_m), bodyName(model, t.surface_body),
-                 std::to_string(t.surface_B_m.numTriangles()), num(t.law.stiffness), num(t.law.exponent),
-                 num(t.law.dissipation_s_per_m)});
+      table.add({t.name, bodyName(model, t.tooth.body), formatNumber(t.radius_m), bodyName(model, t.surface_body),
+                 std::to_string(t.surface_B_m.numTriangles()), formatNumber(t.law.stiffness), formatNumber(t.law.exponent),
+                 formatNumber(t.law.dissipation_s_per_m)});
     }
     table.print(out);
   }

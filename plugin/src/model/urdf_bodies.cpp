@@ -13,6 +13,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "format_number.h"
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/plugin/xml/strict_xml.h"
 
@@ -214,13 +215,6 @@ Eigen::Matrix3d rotationOf(const urdf::Rotation& rotation) {
 }
 
 Eigen::Vector3d vectorOf(const urdf::Vector3& v) { return Eigen::Vector3d(v.x, v.y, v.z); }
-
-std::string formatNumber(double value) {
-  std::ostringstream os;
-  os.precision(6);
-  os << value;
-  return os.str();
-}
 
 void checkInertia(const Body& body, const std::string& where) {
   if (!(body.mass_kg >= 0)) {
