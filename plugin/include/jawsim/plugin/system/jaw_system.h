@@ -3,8 +3,9 @@
 /// JawSystem: the Simbody MultibodySystem built from a JawModel (DESIGN.md, "plugin/system"):
 /// the skull is Ground, the mandible a Free mobilizer whose q = 0 is the model's initial pose,
 /// other bodies welded (or free), and one Force::Custom per force concept: gravity, body
-/// damping, muscles with their activation states, ligaments (CablePath), the rigid TMJ
-/// contacts and the bite planes. The model is shared and never modified.
+/// damping, muscles with their activation states, ligaments (SegmentedLigament through via
+/// points; CableLigament, a Simbody CablePath, over a wrap cylinder), the rigid TMJ contacts,
+/// the bite planes and the tooth contacts. The model is shared and never modified.
 ///
 /// Measurements for outputs are SI and in the world frame G; each needs the state realized to
 /// the stage named in its comment.
@@ -59,7 +60,9 @@ class JawSystem {
   JawSystem(const JawSystem&) = delete;
   JawSystem& operator=(const JawSystem&) = delete;
 
+  /// The model the system was built from.
   const model::JawModel& getModel() const { return *model_; }
+  /// The Simbody system (realize, integrate) and its matter subsystem.
   const SimTK::MultibodySystem& getSystem() const { return system_; }
   SimTK::MultibodySystem& updSystem() { return system_; }
   const SimTK::SimbodyMatterSubsystem& getMatter() const { return matter_; }
@@ -74,6 +77,8 @@ class JawSystem {
   SimTK::Vec3 findMarkerLocationInGround(const SimTK::State& state, int marker) const;
   /// |lower − upper incisor marker| [m]; 0 when the model names no incisor markers (Position).
   double calcInterincisalGap(const SimTK::State& state) const;
+  /// The outputs of model muscle `muscle`, ligament `ligament` and TMJ contact `contact` (indices
+  /// into the model's lists; SI, see the sample structs); state realized to Velocity.
   MuscleSample calcMuscleSample(const SimTK::State& state, int muscle) const;
   LigamentSample calcLigamentSample(const SimTK::State& state, int ligament) const;
   TmjSample calcTmjSample(const SimTK::State& state, int contact) const;
@@ -82,6 +87,7 @@ class JawSystem {
   /// The magnitude of a tooth contact's force on the jaw, ≥ 0 [N] (Velocity).
   double calcToothForce(const SimTK::State& state, int contact) const;
 
+  /// The muscles' activation states (a_i in Z; set initial activations through it).
   const muscle::MuscleActivations& getActivations() const { return activations_; }
 
   /// Whether some ligament wraps over a cylinder, i.e. follows a Simbody CablePath, whose path
