@@ -175,10 +175,10 @@ bool BackwardEulerStepper::tryNewton(double h) {
     // Newton with a stale Jacobian (a contact made since it was formed) can run away: when the
     // residual does not fall, form the Jacobian afresh at the current iterate and redo the
     // update; with a fresh one, halve the u-update until the residual falls (the z-update is
-    // exact for activations and always taken whole). While z still
-    // moves, the u-residual also answers to the z update (activations drive the muscles),
-    // which the u-Jacobian leaves out: such steps are taken whole (block Gauss–Seidel; z
-    // settles in one or two of them, its dynamics being independent of q and u).
+    // exact for activations and always taken whole). While z still moves, the u-residual also
+    // answers to the z update (activations drive the muscles), which the u-Jacobian leaves out:
+    // such steps are taken whole (block Gauss–Seidel; z settles in one or two of them, its
+    // dynamics being independent of q and u).
     double trial_residual = calcResidual(trial_u, trial_z, h, &trial_r_u, &trial_r_z);
     const bool z_settled =
         max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial_z);

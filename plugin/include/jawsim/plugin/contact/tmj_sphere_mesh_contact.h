@@ -114,7 +114,7 @@ class TmjSphereMeshContact : public SimTK::Force::Custom {
                                                const std::vector<SimTK::MobilizedBody>& mobilized_bodies);
   TmjSphereMeshContact() = default;
 
-  /// The model TMJ contact's name.
+  /// The model element's name (a TMJ contact's or a tooth contact's).
   const std::string& getName() const;
   /// The Hunt–Crossley law, used as a pressure law: calcForce returns p [Pa] for k in Pa/m^e,
   /// calcPotentialEnergy an energy per area [J/m²].
