@@ -63,13 +63,13 @@ void BackwardEulerStepper::updateJacobian(const SimTK::Vector& u, const SimTK::V
   const int nu = u.size();
   const int nz = z.size();
   Eigen::VectorXd r_u_plus, r_z_plus;
-  jacobian_.resize(nu, nu);
+  Eigen::MatrixXd jacobian(nu, nu);
   SimTK::Vector u_plus = u;
   for (int j = 0; j < nu; ++j) {
     const double du = 1e-7 * std::max(1.0, std::abs(u[j]));
     u_plus[j] = u[j] + du;
     calcResidual(u_plus, z, h, &r_u_plus, &r_z_plus);
-    jacobian_.col(j) = (r_u_plus - r_u) / du;
+    jacobian.col(j) = (r_u_plus - r_u) / du;
     u_plus[j] = u[j];
   }
   // ż_i depends on z_i alone for activations, so one evaluation with every z perturbed gives
@@ -89,7 +89,7 @@ void BackwardEulerStepper::updateJacobian(const SimTK::Vector& u, const SimTK::V
     }
   }
   trial_is_iterate_ = false;  // the trial now holds the last perturbed state
-  jacobian_lu_.compute(jacobian_);
+  jacobian_lu_.compute(jacobian);
   jacobian_h_ = h;
   jacobian_valid_ = true;
   ++stats_.jacobian_updates;

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Geometry>
@@ -20,6 +22,7 @@
 #include "jawsim/plugin/scenario/excitation_schedule.h"
 #include "jawsim/plugin/simbody_conversions.h"
 #include "jawsim/plugin/system/jaw_system.h"
+#include "jawsim/plugin/xml/strict_xml.h"
 
 namespace jawsim::plugin::run {
 namespace {
@@ -69,10 +72,18 @@ model::ModelOverride makeBodyOffsetOverride(const std::filesystem::path& urdf,
     JAWSIM_THROW_UNLESS(type != nullptr && std::string(type) == "fixed" && name != nullptr,
                         offset.source, "body '" + offset.body + "' is not on a fixed joint",
                         "offset only welded bodies (for the mandible use <initial_pose>)");
+    // URDF's default origin is 0; a malformed one must not silently become 0.
     Eigen::Vector3d xyz = Eigen::Vector3d::Zero();
-    if (const tinyxml2::XMLElement* origin = joint->FirstChildElement("origin")) {
-      if (const char* text = origin->Attribute("xyz")) {
-        std::sscanf(text, "%lf %lf %lf", &xyz.x(), &xyz.y(), &xyz.z());
+    const tinyxml2::XMLElement* origin = joint->FirstChildElement("origin");
+    if (origin != nullptr && origin->Attribute("xyz") != nullptr) {
+      const std::vector<std::string> parts = xml::splitList(origin->Attribute("xyz"));
+      for (int i = 0; i < 3; ++i) {
+        const std::optional<double> value =
+            parts.size() == 3 ? xml::parseFiniteDouble(parts[static_cast<size_t>(i)]) : std::nullopt;
+        JAWSIM_THROW_UNLESS(value.has_value(), urdf.string() + " <joint name='" + name + "'>",
+                            "its <origin xyz> is not three finite numbers",
+                            "write the origin as xyz=\"x y z\" in metres");
+        xyz[i] = *value;
       }
     }
     xyz += offset.translation_P_m;
@@ -100,7 +111,14 @@ void applyMandibleOffset(const system::JawSystem& jaw, const scenario::MandibleO
   jaw.getSystem().realize(*state, SimTK::Stage::Position);
 }
 
-std::string integratorName(scenario::IntegratorType type);
+std::string integratorName(scenario::IntegratorType type) {
+  switch (type) {
+    case scenario::IntegratorType::kRungeKuttaMerson: return "rk-merson";
+    case scenario::IntegratorType::kCPodes: return "cpodes";
+    case scenario::IntegratorType::kBackwardEuler: return "backward-euler";
+  }
+  return "?";
+}
 
 /// The two kinds of time stepping behind one face: Simbody's error-controlled integrators and
 /// jawsim's fixed-step backward Euler.
@@ -180,14 +198,6 @@ std::unique_ptr<Advancer> makeAdvancer(const SimTK::MultibodySystem& system,
                                            scenario.integrator.accuracy, scenario.step_s);
 }
 
-std::string integratorName(scenario::IntegratorType type) {
-  switch (type) {
-    case scenario::IntegratorType::kRungeKuttaMerson: return "rk-merson";
-    case scenario::IntegratorType::kCPodes: return "cpodes";
-    case scenario::IntegratorType::kBackwardEuler: return "backward-euler";
-  }
-  return "?";
-}
 
 }  // namespace
 

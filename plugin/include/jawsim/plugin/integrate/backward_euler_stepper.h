@@ -81,8 +81,7 @@ class BackwardEulerStepper {
   SimTK::State state_;          ///< at t_n
   SimTK::State trial_;          ///< the Newton iterate at t_{n+1}
   SimTK::Vector qdot_per_u_;    ///< scratch
-  Eigen::MatrixXd jacobian_;    ///< ∂r_u/∂u, [nu × nu]
-  Eigen::PartialPivLU<Eigen::MatrixXd> jacobian_lu_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> jacobian_lu_;  ///< of ∂r_u/∂u, [nu × nu]
   Eigen::VectorXd z_diagonal_;  ///< 1 − h ∂ż_i/∂z_i, [nz]
   double jacobian_h_ = 0;       ///< the step the Jacobian was formed for
   bool jacobian_valid_ = false;

@@ -5,19 +5,15 @@
 
 #include <memory>
 #include <string>
-#include <vector>
 
 #include <Simbody.h>
 
 namespace jawsim::plugin::integrate {
 
-/// The integrator names a scenario may give, in the order `jawsim run --help` lists them:
-/// "rk-merson" (RungeKuttaMerson, 4th/5th order, the default), "rk3", "rk-feldberg",
-/// "cpodes" (implicit BDF, for stiff runs), "verlet", "semi-explicit-euler2".
-const std::vector<std::string>& simbodyIntegratorNames();
-
-/// Creates the named integrator on `system`, with relative accuracy `accuracy` and steps no
-/// longer than `max_step_s`. Throws std::invalid_argument for an unknown name.
+/// Creates the named Simbody integrator on `system` — "rk-merson" (RungeKuttaMerson, 4th/5th
+/// order, error controlled) or "cpodes" (implicit BDF with Newton, for stiff runs), the two a
+/// scenario may name besides jawsim's backward Euler — with relative accuracy `accuracy` and
+/// steps no longer than `max_step_s`. Throws std::invalid_argument for any other name.
 std::unique_ptr<SimTK::Integrator> makeSimbodyIntegrator(const SimTK::System& system,
                                                          const std::string& name, double accuracy,
                                                          double max_step_s);
