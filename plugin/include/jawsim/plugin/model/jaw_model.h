@@ -10,11 +10,16 @@
 /// pose is given relative to its parent P (`R_PB`, `p_PB_m`); the root's parent is G.
 
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include <Eigen/Core>
 
+#include "jawsim/fem_disk/contact/cartilage_layer.h"
+#include "jawsim/fem_disk/contact/ef_contact.h"
+#include "jawsim/fem_disk/contact/elastic_foundation_law.h"
+#include "jawsim/fem_disk/mesh/tet_mesh.h"
 #include "jawsim/fem_disk/mesh/tri_mesh.h"
 
 namespace jawsim::plugin::model {
@@ -161,6 +166,71 @@ struct BitePlane {
   PenaltyLaw law;
 };
 
+/// The disk material: uncoupled Mooney-Rivlin, W = C1 (Ī1 − 3) + C2 (Ī2 − 3) + U(J) with the
+/// quadratic U(J) = κ/2 (J − 1)² (FEBio's "Mooney-Rivlin"; ArtiSynth's MooneyRivlinMaterial).
+/// Sagl et al. 2019: C1 = 9e5 Pa, C2 = 9e2 Pa; the lineage's κ = 9e7 Pa.
+struct DiskMaterial {
+  double c1_pa = 9e5;
+  double c2_pa = 9e2;
+  double bulk_modulus_pa = 9e7;      ///< κ
+  bool nodal_volumetric = false;     ///< U(J) on nodal-averaged J (anti-locking) instead of per element
+};
+
+/// A FEM TMJ disk: a linear-tetrahedron mesh in the world frame G at the model's initial pose.
+/// Nodes 0..S−1 are the vertices of the surface it was meshed from, in that surface's order
+/// (TetGen -p keeps it), so attachment lists index nodes directly.
+struct Disk {
+  std::string name;                  ///< e.g. "disk_left"
+  std::string side;                  ///< "left" or "right"
+  std::filesystem::path mesh_file;   ///< absolute path of the source mesh, for messages and outputs
+  fem::TetMesh rest_mesh_G_m;        ///< nodes in G [m] (3×N), tets 4×E with positive volume
+  DiskMaterial material;
+  double mass_kg = 0.6e-3;           ///< total mass; the density is mass / rest volume
+  double rayleigh_mass_per_s = 0;    ///< α of D = αM + βK [1/s]
+  double rayleigh_stiffness_s = 0;   ///< β [s]
+};
+
+/// An elastic-foundation cartilage layer on a rigid body (Bei & Fregly 2004; Sagl et al. 2019).
+/// Either a closed thin shell that IS the layer (its articular face is found by
+/// fem::CartilageLayer::fromClosedShell, with the disk nodes voting for the joint side), or the
+/// articular surface itself (normals into the joint) with the thickness given.
+struct Cartilage {
+  std::string name;
+  int body = -1;                     ///< the rigid body carrying the layer
+  std::filesystem::path mesh_file;   ///< absolute path, for messages and outputs
+  fem::TriMesh surface_B_m;          ///< the shell or the articular surface in the body's frame [m]
+  bool closed_shell = true;          ///< true: a shell (the thickness is only the law's h)
+  fem::ElasticFoundationParameters law;  ///< E, ν, h, damping (SI)
+  /// The layer built by the loader in the body's frame [m] (for a shell, the surface nodes of
+  /// the disks in contact with it, at the initial pose, vote for the articular face).
+  std::shared_ptr<const fem::CartilageLayer> layer;
+};
+
+/// A disk in EF contact with a cartilage layer: the disk's surface nodes against the layer.
+struct DiskContact {
+  std::string name;
+  int disk = -1;                     ///< index into JawModel::disks
+  int cartilage = -1;                ///< index into JawModel::cartilages
+  fem::EfAreaMode area_mode = fem::EfAreaMode::kTributary;
+};
+
+/// A tension-only disk ligament from a point carried by disk nodes (the lineage's
+/// PointFem3dAttachment, fem::DistributedAttachment) to a point on a rigid body (the root: fixed
+/// in the world), straight or over a wrap cylinder fixed to that body (fem::NodeLigament).
+struct DiskLigament {
+  std::string name;
+  int disk = -1;
+  std::vector<int> nodes;            ///< disk node indices (0-based)
+  std::vector<double> weights;       ///< one per node, Σ = 1; empty: uniform
+  BodyPoint anchor;                  ///< on a rigid body
+  bool has_wrap_cylinder = false;
+  WrapCylinder wrap_cylinder;        ///< on anchor.body
+  double stiffness_N_per_m = 2.5e5;  ///< lineage: 250 N/mm
+  double damping_Ns_per_m = 50;
+  double rest_length_m = 0;          ///< resolved: initial path length + slack, or given
+  double blend_fraction = 0.01;      ///< toe window / rest length (fem::LigamentTensionParameters)
+};
+
 /// A named point on a body (the lower incisor, the condyles…), reported in states.sto.
 struct Marker {
   std::string name;
@@ -179,6 +249,10 @@ struct JawModel {
   std::vector<BitePlane> bite_planes;
   std::vector<ToothContact> tooth_contacts;
   std::vector<Marker> markers;
+  std::vector<Disk> disks;
+  std::vector<Cartilage> cartilages;
+  std::vector<DiskContact> disk_contacts;
+  std::vector<DiskLigament> disk_ligaments;
   Eigen::Vector3d gravity_G_m_per_s2{0, 0, -9.81};
   int upper_incisor_marker = -1;                   ///< inter-incisal gap = |lower − upper|
   int lower_incisor_marker = -1;
