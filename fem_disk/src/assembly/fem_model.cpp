@@ -181,6 +181,18 @@ FemModel::FemModel(TetMesh rest_mesh, std::shared_ptr<const Material> material,
     }
     for (auto& list : coupling) sortUnique(&list);
   }
+  for (const std::vector<int>& group : options_.coupled_node_groups) {
+    for (int n : group) {
+      JAWSIM_THROW_UNLESS(n >= 0 && n < num_nodes, where,
+                          "a coupled node group names node " + std::to_string(n) + " of a mesh of " +
+                              std::to_string(num_nodes) + " nodes",
+                          "use node indices of this mesh");
+      coupling[n].insert(coupling[n].end(), group.begin(), group.end());
+    }
+  }
+  if (!options_.coupled_node_groups.empty()) {
+    for (auto& list : coupling) sortUnique(&list);
+  }
   pattern_ = buildPattern(coupling);
 
   // Element scatter: the 78 upper-triangle entries of each 12×12 element matrix.

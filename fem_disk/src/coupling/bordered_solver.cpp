@@ -7,37 +7,45 @@
 
 namespace jawsim::fem {
 
-void BorderedSolver::analyzePattern(const SparseMatrix& A_upper) {
-  cholmod_.analyzePattern(A_upper);
-  factorized_ = bordered_ = false;
+BorderedSolver::BorderedSolver(int num_blocks) : blocks_(static_cast<size_t>(num_blocks)) {
+  JAWSIM_ASSERT(num_blocks >= 1);
 }
 
-bool BorderedSolver::factorize(const SparseMatrix& A_upper) {
-  if (!cholmod_.isAnalyzed()) cholmod_.analyzePattern(A_upper);
+void BorderedSolver::analyzePattern(const SparseMatrix& A_upper, int block) {
+  blocks_[block].cholmod->analyzePattern(A_upper);
+  blocks_[block].factorized = bordered_ = false;
+}
+
+bool BorderedSolver::factorize(const SparseMatrix& A_upper, int block) {
+  Block& b = blocks_[block];
+  if (!b.cholmod->isAnalyzed()) b.cholmod->analyzePattern(A_upper);
   bordered_ = false;
-  factorized_ = cholmod_.factorize(A_upper);
-  n_ = A_upper.rows();
-  return factorized_;
+  b.factorized = b.cholmod->factorize(A_upper);
+  b.n = A_upper.rows();
+  return b.factorized;
 }
 
-void BorderedSolver::setBorder(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::MatrixXd>& E,
-                               const Eigen::Ref<const Eigen::MatrixXd>& C) {
-  JAWSIM_ASSERT(factorized_);
+void BorderedSolver::setBorders(const std::vector<Eigen::MatrixXd>& B, const std::vector<Eigen::MatrixXd>& E,
+                                const Eigen::Ref<const Eigen::MatrixXd>& C) {
   const Eigen::Index m = C.rows();
-  JAWSIM_ASSERT(C.cols() == m && B.rows() == n_ && B.cols() == m && E.rows() == m && E.cols() == n_);
+  JAWSIM_ASSERT(C.cols() == m && B.size() == blocks_.size() && E.size() == blocks_.size());
   C_size_ = m;
-  Z_.resize(n_, m);
+  Eigen::MatrixXd EZ = Eigen::MatrixXd::Zero(m, m);
   Eigen::VectorXd column, solution;
-  for (Eigen::Index j = 0; j < m; ++j) {
-    column = B.col(j);
-    cholmod_.solve(column, &solution);
-    Z_.col(j) = solution;
+  for (size_t i = 0; i < blocks_.size(); ++i) {
+    Block& b = blocks_[i];
+    JAWSIM_ASSERT(b.factorized && B[i].rows() == b.n && B[i].cols() == m && E[i].rows() == m && E[i].cols() == b.n);
+    b.Z.resize(b.n, m);
+    for (Eigen::Index j = 0; j < m; ++j) {
+      column = B[i].col(j);
+      b.cholmod->solve(column, &solution);
+      b.Z.col(j) = solution;
+    }
+    b.E = E[i];
+    // Column by column (matrix-vector products): Eigen would run this thin GEMM on its OpenMP
+    // team, which on 2 busy cores made m = 12 take 17× as long as m = 6 (measured).
+    for (Eigen::Index j = 0; j < m; ++j) EZ.col(j).noalias() += b.E * b.Z.col(j);
   }
-  E_ = E;
-  // Column by column (matrix-vector products): Eigen would run this thin GEMM on its OpenMP
-  // team, which on 2 busy cores made m = 12 take 17× as long as m = 6 (measured).
-  Eigen::MatrixXd EZ(m, m);
-  for (Eigen::Index j = 0; j < m; ++j) EZ.col(j).noalias() = E_ * Z_.col(j);
   S_ = C - EZ;
   rcond_ = 1;
   if (m > 0) {
@@ -57,23 +65,40 @@ void BorderedSolver::setBorder(const Eigen::Ref<const Eigen::MatrixXd>& B, const
   bordered_ = true;
 }
 
+void BorderedSolver::setBorder(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::MatrixXd>& E,
+                               const Eigen::Ref<const Eigen::MatrixXd>& C) {
+  JAWSIM_ASSERT(blocks_.size() == 1);
+  setBorders({Eigen::MatrixXd(B)}, {Eigen::MatrixXd(E)}, C);
+}
+
 void BorderedSolver::setBorder(const Eigen::SparseMatrix<double>& B, const Eigen::SparseMatrix<double>& E,
                                const Eigen::Ref<const Eigen::MatrixXd>& C) {
   setBorder(Eigen::MatrixXd(B), Eigen::MatrixXd(E), C);
 }
 
-void BorderedSolver::solve(const Eigen::VectorXd& f, const Eigen::VectorXd& g, Eigen::VectorXd* x, Eigen::VectorXd* y) {
-  JAWSIM_ASSERT(factorized_ && bordered_);
-  JAWSIM_ASSERT(f.size() == n_ && g.size() == C_size_);
-  Eigen::VectorXd x0;
-  cholmod_.solve(f, &x0);
+void BorderedSolver::solve(const std::vector<Eigen::VectorXd>& f, const Eigen::VectorXd& g,
+                           std::vector<Eigen::VectorXd>* x, Eigen::VectorXd* y) {
+  JAWSIM_ASSERT(bordered_ && f.size() == blocks_.size() && g.size() == C_size_);
+  x->resize(blocks_.size());
+  Eigen::VectorXd reduced = g;
+  for (size_t i = 0; i < blocks_.size(); ++i) {
+    JAWSIM_ASSERT(f[i].size() == blocks_[i].n);
+    blocks_[i].cholmod->solve(f[i], &(*x)[i]);
+    if (C_size_ > 0) reduced.noalias() -= blocks_[i].E * (*x)[i];
+  }
   if (C_size_ == 0) {
-    *x = std::move(x0);
     y->resize(0);
     return;
   }
-  *y = lu_.solve(g - E_ * x0);
-  *x = x0 - Z_ * *y;
+  *y = lu_.solve(reduced);
+  for (size_t i = 0; i < blocks_.size(); ++i) (*x)[i].noalias() -= blocks_[i].Z * *y;
+}
+
+void BorderedSolver::solve(const Eigen::VectorXd& f, const Eigen::VectorXd& g, Eigen::VectorXd* x, Eigen::VectorXd* y) {
+  JAWSIM_ASSERT(blocks_.size() == 1);
+  std::vector<Eigen::VectorXd> xs;
+  solve(std::vector<Eigen::VectorXd>{f}, g, &xs, y);
+  *x = std::move(xs[0]);
 }
 
 }  // namespace jawsim::fem

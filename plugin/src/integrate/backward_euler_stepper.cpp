@@ -1,16 +1,20 @@
 #include "jawsim/plugin/integrate/backward_euler_stepper.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
+#include "jawsim/plugin/integrate/disk_block.h"
 #include "jawsim/fem_disk/core/error.h"
 
 namespace jawsim::plugin::integrate {
 namespace {
+
+constexpr double kSlowConvergenceRatio = 0.5;
 
 double maxAbs(const SimTK::Vector& v) {
   double m = 0;
@@ -28,10 +32,15 @@ bool allFinite(const SimTK::Vector& v) {
 }  // namespace
 
 BackwardEulerStepper::BackwardEulerStepper(const SimTK::MultibodySystem& system,
-                                           const BackwardEulerSettings& settings)
+                                           const BackwardEulerSettings& settings, const disk::DiskForces* disks)
     : system_(system), settings_(settings) {
   JAWSIM_ASSERT(settings.step_s > 0 && settings.min_step_s > 0 && settings.max_iterations > 0);
+  if (disks != nullptr && disks->getDiskSet().numDisks() > 0) {
+    disk_block_ = std::make_unique<internal::DiskBlock>(system, *disks);
+  }
 }
+
+BackwardEulerStepper::~BackwardEulerStepper() = default;
 
 void BackwardEulerStepper::initialize(const SimTK::State& state) {
   state_ = state;
@@ -39,86 +48,112 @@ void BackwardEulerStepper::initialize(const SimTK::State& state) {
   trial_ = state_;
   jacobian_valid_ = false;
   stats_ = {};
+  records_.clear();
 }
 
-void BackwardEulerStepper::setTrial(const SimTK::Vector& u, const SimTK::Vector& z, double h) {
+std::vector<BackwardEulerStepRecord> BackwardEulerStepper::takeStepRecords() {
+  std::vector<BackwardEulerStepRecord> records;
+  records.swap(records_);
+  return records;
+}
+
+void BackwardEulerStepper::setTrial(const Iterate& it, double h) {
   const SimTK::SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
-  matter.multiplyByN(state_, false, u, qdot_per_u_);  // N(q_n)·u
+  matter.multiplyByN(state_, false, it.u, qdot_per_u_);  // N(q_n)·u
   trial_.setTime(state_.getTime() + h);
   trial_.updQ() = state_.getQ() + h * qdot_per_u_;
-  trial_.updU() = u;
-  trial_.updZ() = z;
+  trial_.updU() = it.u;
+  trial_.updZ() = it.z;
+  if (disk_block_) disk_block_->setTrial(state_, it.v, h, &trial_);
   system_.realize(trial_, SimTK::Stage::Time);
   matter.normalizeQuaternions(trial_);
 }
 
-void BackwardEulerStepper::evaluate(const SimTK::Vector& u, const SimTK::Vector& z, double h) {
-  setTrial(u, z, h);
+void BackwardEulerStepper::evaluate(const Iterate& it, double h) {
+  setTrial(it, h);
+  const auto start = std::chrono::steady_clock::now();
+  double contact_s = 0;
+  if (disk_block_) {
+    system_.realize(trial_, SimTK::Stage::Velocity);
+    contact_s = disk_block_->getTimes().contact_s;
+    disk_block_->evaluateContacts(trial_);
+    contact_s = disk_block_->getTimes().contact_s - contact_s;
+  }
   system_.realize(trial_, SimTK::Stage::Acceleration);
+  stats_.rigid_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - contact_s;
   ++stats_.realizations;
 }
 
-void BackwardEulerStepper::updateJacobian(const SimTK::Vector& u, const SimTK::Vector& z, double h,
-                                          const Eigen::VectorXd& r_u, const Eigen::VectorXd& r_z) {
-  const int nu = u.size();
-  const int nz = z.size();
-  Eigen::VectorXd r_u_plus, r_z_plus;
+bool BackwardEulerStepper::updateJacobian(double h, Iterate* it, bool at_predictor) {
+  if (!trial_is_iterate_) calcResidual(h, it);
+  const int nu = it->u.size();
+  const int nz = it->z.size();
+  if (disk_block_) disk_block_->beginMatrix(trial_, h, at_predictor);
+  Iterate plus = *it;
   Eigen::MatrixXd jacobian(nu, nu);
-  SimTK::Vector u_plus = u;
   for (int j = 0; j < nu; ++j) {
-    const double du = 1e-7 * std::max(1.0, std::abs(u[j]));
-    u_plus[j] = u[j] + du;
-    calcResidual(u_plus, z, h, &r_u_plus, &r_z_plus);
-    jacobian.col(j) = (r_u_plus - r_u) / du;
-    u_plus[j] = u[j];
+    const double du = 1e-7 * std::max(1.0, std::abs(it->u[j]));
+    plus.u[j] = it->u[j] + du;
+    calcResidual(h, &plus);
+    jacobian.col(j) = (plus.r_u - it->r_u) / du;
+    if (disk_block_) disk_block_->setBorderColumn(trial_, j, du, h);
+    plus.u[j] = it->u[j];
   }
   // ż_i depends on z_i alone for activations, so one evaluation with every z perturbed gives
   // the diagonal of ∂r_z/∂z.
   z_diagonal_.resize(nz);
   if (nz > 0) {
-    SimTK::Vector z_plus = z;
     Eigen::VectorXd dz(nz);
     for (int i = 0; i < nz; ++i) {
-      dz[i] = 1e-7 * std::max(1.0, std::abs(z[i]));
-      z_plus[i] += dz[i];
+      dz[i] = 1e-7 * std::max(1.0, std::abs(it->z[i]));
+      plus.z[i] += dz[i];
     }
-    calcResidual(u, z_plus, h, &r_u_plus, &r_z_plus);
+    calcResidual(h, &plus);
     for (int i = 0; i < nz; ++i) {
-      z_diagonal_[i] = (r_z_plus[i] - r_z[i]) / dz[i];
+      z_diagonal_[i] = (plus.r_z[i] - it->r_z[i]) / dz[i];
       if (!(std::abs(z_diagonal_[i]) > 1e-12)) z_diagonal_[i] = 1.0;
     }
   }
   trial_is_iterate_ = false;  // the trial now holds the last perturbed state
-  jacobian_lu_.compute(jacobian);
-  jacobian_h_ = h;
-  jacobian_valid_ = true;
   ++stats_.jacobian_updates;
+  jacobian_h_ = h;
+  if (disk_block_) {
+    jacobian_valid_ = disk_block_->endMatrix(jacobian);
+    stats_.factorizations = disk_block_->getFactorizations();
+    if (!jacobian_valid_) last_failure_ = "the coupled Newton matrix is not positive definite or singular";
+    return jacobian_valid_;
+  }
+  jacobian_lu_.compute(jacobian);
+  jacobian_valid_ = true;
+  return true;
 }
 
-double BackwardEulerStepper::calcResidual(const SimTK::Vector& u, const SimTK::Vector& z, double h,
-                                          Eigen::VectorXd* r_u, Eigen::VectorXd* r_z) {
-  evaluate(u, z, h);
+void BackwardEulerStepper::calcResidual(double h, Iterate* it) {
+  evaluate(*it, h);
   const SimTK::Vector& udot = trial_.getUDot();
   const SimTK::Vector& zdot = trial_.getZDot();
-  r_u->resize(u.size());
-  r_z->resize(z.size());
+  it->r_u.resize(it->u.size());
+  it->r_z.resize(it->z.size());
   double norm = 0;
-  for (int i = 0; i < u.size(); ++i) {
-    (*r_u)[i] = u[i] - state_.getU()[i] - h * udot[i];
-    norm = std::max(norm, std::abs((*r_u)[i]));
+  for (int i = 0; i < it->u.size(); ++i) {
+    it->r_u[i] = it->u[i] - state_.getU()[i] - h * udot[i];
+    norm = std::max(norm, std::abs(it->r_u[i]));
   }
-  for (int i = 0; i < z.size(); ++i) (*r_z)[i] = z[i] - state_.getZ()[i] - h * zdot[i];
+  for (int i = 0; i < it->z.size(); ++i) it->r_z[i] = it->z[i] - state_.getZ()[i] - h * zdot[i];
+  if (disk_block_) norm = std::max(norm, disk_block_->calcResidual(state_, trial_, it->v, h, &it->r_v));
   trial_is_iterate_ = true;
-  return std::isfinite(norm) && allFinite(zdot) ? norm : std::numeric_limits<double>::infinity();
+  it->residual = std::isfinite(norm) && allFinite(zdot) ? norm : std::numeric_limits<double>::infinity();
 }
 
 bool BackwardEulerStepper::tryStep(double h) {
   // A trial state can be so far off (a huge Newton update) that Simbody refuses to realize it,
   // e.g. a non-finite inertia in G; that is a failed step to be cut, like a non-finite force.
   bool accepted = false;
+  last_failure_ = "Newton did not converge or the state became non-finite";
   try {
     accepted = tryNewton(h);
-  } catch (const std::exception&) {
+  } catch (const std::exception& e) {
+    last_failure_ = e.what();
     accepted = false;
   }
   if (!accepted) {
@@ -134,70 +169,92 @@ bool BackwardEulerStepper::tryStep(double h) {
 bool BackwardEulerStepper::tryNewton(double h) {
   const int nu = state_.getNU();
   const int nz = state_.getNZ();
-  // Explicit predictor from the accelerations at t_n.
-  SimTK::Vector u = state_.getU() + h * state_.getUDot();
-  SimTK::Vector z = state_.getZ() + h * state_.getZDot();
-  Eigen::VectorXd r_u, r_z, trial_r_u, trial_r_z;
-  double residual = calcResidual(u, z, h, &r_u, &r_z);
-  if (!std::isfinite(residual)) return false;
+  const int num_disks = disk_block_ ? disk_block_->numDisks() : 0;
+  // Explicit predictor from the accelerations at t_n (the disks keep their velocities).
+  Iterate current, trial;
+  current.u = state_.getU() + h * state_.getUDot();
+  current.z = state_.getZ() + h * state_.getZDot();
+  if (disk_block_) current.v = disk_block_->getVelocities(state_);
+  calcResidual(h, &current);
+  const auto noteInversion = [&]() {
+    if (disk_block_ && disk_block_->getInvertedElement() >= 0) last_failure_ = disk_block_->describeInversion();
+  };
+  if (!std::isfinite(current.residual)) {
+    noteInversion();
+    return false;
+  }
   bool fresh_jacobian = false;
   if (!jacobian_valid_ || jacobian_h_ != h) {
-    updateJacobian(u, z, h, r_u, r_z);
+    if (!updateJacobian(h, &current, true)) return false;
     fresh_jacobian = true;
   }
-  SimTK::Vector trial_u(nu), trial_z(nz);
-  // Makes the trial iterate, whose residuals are in trial_r_u / trial_r_z, the current one.
-  const auto takeTrial = [&](double trial_residual) {
-    u = trial_u;
-    z = trial_z;
-    r_u.swap(trial_r_u);
-    r_z.swap(trial_r_z);
-    residual = trial_residual;
-    fresh_jacobian = false;
-  };
+  trial = current;
+  Eigen::VectorXd du;
+  std::vector<Eigen::VectorXd> dv;
   for (int iteration = 1; iteration <= settings_.max_iterations; ++iteration) {
     ++stats_.newton_iterations;
-    const Eigen::VectorXd du = -jacobian_lu_.solve(r_u);
+    if (disk_block_) {
+      disk_block_->solve(current.r_v, current.r_u, &dv, &du);
+    } else {
+      du = -jacobian_lu_.solve(current.r_u);
+    }
     Eigen::VectorXd dz(nz);
-    for (int i = 0; i < nz; ++i) dz[i] = -r_z[i] / z_diagonal_[i];
+    for (int i = 0; i < nz; ++i) dz[i] = -current.r_z[i] / z_diagonal_[i];
     const double max_du = du.lpNorm<Eigen::Infinity>();
     const double max_dz = nz > 0 ? dz.lpNorm<Eigen::Infinity>() : 0.0;
-    if (!std::isfinite(max_du) || !std::isfinite(max_dz)) return false;
-    for (int i = 0; i < nu; ++i) trial_u[i] = u[i] + du[i];
-    for (int i = 0; i < nz; ++i) trial_z[i] = z[i] + dz[i];
+    double max_dx = 0;  // the disk nodes' position update h‖Δv‖∞ [m]
+    for (int d = 0; d < num_disks; ++d) max_dx = std::max(max_dx, h * dv[d].lpNorm<Eigen::Infinity>());
+    if (!std::isfinite(max_du) || !std::isfinite(max_dz) || !std::isfinite(max_dx)) return false;
+    for (int i = 0; i < nu; ++i) trial.u[i] = current.u[i] + du[i];
+    for (int i = 0; i < nz; ++i) trial.z[i] = current.z[i] + dz[i];
+    for (int d = 0; d < num_disks; ++d) trial.v[d] = current.v[d] + dv[d];
     // Converged when the next update is below the tolerance: the current iterate, already
     // realized, is then within the tolerance of the solution and is accepted as it is.
-    if (max_du <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial_u) &&
-        max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial_z)) {
-      if (!trial_is_iterate_) calcResidual(u, z, h, &trial_r_u, &trial_r_z);
+    if (max_du <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial.u) &&
+        max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial.z) &&
+        max_dx <= settings_.disk_position_tolerance_m) {
+      if (!trial_is_iterate_) calcResidual(h, &current);
       return acceptTrial(iteration);
     }
     // Newton with a stale Jacobian (a contact made since it was formed) can run away: when the
     // residual does not fall, form the Jacobian afresh at the current iterate and redo the
-    // update; with a fresh one, halve the u-update until the residual falls (the z-update is
-    // exact for activations and always taken whole). While z still moves, the u-residual also
-    // answers to the z update (activations drive the muscles), which the u-Jacobian leaves out:
-    // such steps are taken whole (block Gauss–Seidel; z settles in one or two of them, its
-    // dynamics being independent of q and u).
-    double trial_residual = calcResidual(trial_u, trial_z, h, &trial_r_u, &trial_r_z);
+    // update; with a fresh one, halve the u- and v-update until the residual falls (the
+    // z-update is exact for activations and always taken whole). While z still moves, the
+    // u-residual also answers to the z update (activations drive the muscles), which the
+    // u-Jacobian leaves out: such steps are taken whole (block Gauss–Seidel; z settles in one or
+    // two of them, its dynamics being independent of q and u).
+    calcResidual(h, &trial);
     const bool z_settled =
-        max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial_z);
-    if (!z_settled && std::isfinite(trial_residual)) {
-      takeTrial(trial_residual);
+        max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial.z);
+    if (!z_settled && std::isfinite(trial.residual)) {
+      std::swap(current, trial);
+      fresh_jacobian = false;
       continue;
     }
-    if (!(trial_residual < residual) && !fresh_jacobian) {
-      updateJacobian(u, z, h, r_u, r_z);
+    // A stale matrix that only creeps (the residual falls by less than half) costs more
+    // iterations than a new one: refresh it too.
+    if (!(trial.residual < kSlowConvergenceRatio * current.residual) && !fresh_jacobian) {
+      if (trial.residual < current.residual) {
+        std::swap(current, trial);  // keep the progress; trial_ is realized at it
+      } else {
+        trial_is_iterate_ = false;  // trial_ holds the rejected iterate
+      }
+      if (!updateJacobian(h, &current, false)) return false;
       fresh_jacobian = true;
       continue;
     }
-    for (int halving = 0; halving < 5 && !(trial_residual < residual); ++halving) {
+    for (int halving = 0; halving < 5 && !(trial.residual < current.residual); ++halving) {
       const double scale = std::ldexp(1.0, -(halving + 1));
-      for (int i = 0; i < nu; ++i) trial_u[i] = u[i] + scale * du[i];
-      trial_residual = calcResidual(trial_u, trial_z, h, &trial_r_u, &trial_r_z);
+      for (int i = 0; i < nu; ++i) trial.u[i] = current.u[i] + scale * du[i];
+      for (int d = 0; d < num_disks; ++d) trial.v[d] = current.v[d] + scale * dv[d];
+      calcResidual(h, &trial);
     }
-    if (!std::isfinite(trial_residual)) return false;
-    takeTrial(trial_residual);
+    if (!std::isfinite(trial.residual)) {
+      noteInversion();
+      return false;
+    }
+    std::swap(current, trial);
+    fresh_jacobian = false;
   }
   jacobian_valid_ = false;
   return false;
@@ -214,12 +271,27 @@ bool BackwardEulerStepper::acceptTrial(int iterations) {
     if (!allFinite(trial_.getUDot()) || !allFinite(trial_.getZDot())) return false;
   }
   // A move keeps the realized cache (a copy would drop it). The old state becomes the next
-  // trial, whose q, u, z and t are all overwritten before use; its discrete variables are one
-  // step old, which only matters for hints such as a cable's continuation data.
+  // trial, whose q, u, z, t and disk nodes are all overwritten before use; its other discrete
+  // variables are one step old, which only matters for hints such as a cable's continuation data.
   std::swap(state_, trial_);
   // Slow convergence means the Jacobian has gone stale: form a new one next step.
   if (iterations > 4) jacobian_valid_ = false;
   ++stats_.steps;
+  BackwardEulerStepRecord record;
+  record.time_s = state_.getTime();
+  record.step_s = state_.getTime() - trial_.getTime();
+  record.newton_iterations = iterations;
+  if (disk_block_) {
+    record.contact_nodes = disk_block_->getContactCount();
+    stats_.contact_nodes += record.contact_nodes;
+    stats_.max_contact_nodes = std::max(stats_.max_contact_nodes, record.contact_nodes);
+    const internal::DiskBlockTimes& times = disk_block_->getTimes();
+    stats_.assembly_s = times.assembly_s;
+    stats_.contact_s = times.contact_s;
+    stats_.factorization_s = times.factorization_s;
+    stats_.solve_s = times.solve_s;
+  }
+  records_.push_back(record);
   return true;
 }
 
@@ -228,9 +300,8 @@ void BackwardEulerStepper::advance(double h) {
   ++stats_.step_cuts;
   if (0.5 * h < settings_.min_step_s) {
     throw std::runtime_error("backward Euler failed at t = " + std::to_string(state_.getTime()) +
-                             " s with a step of " + std::to_string(h) +
-                             " s, the smallest allowed (Newton did not converge or the state "
-                             "became non-finite)");
+                             " s with a step of " + std::to_string(h) + " s, the smallest allowed: " +
+                             last_failure_);
   }
   advance(0.5 * h);  // the step is cut in halves until each part succeeds
   advance(0.5 * h);

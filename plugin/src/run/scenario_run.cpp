@@ -166,8 +166,8 @@ class SimbodyAdvancer final : public Advancer {
 
 class BackwardEulerAdvancer final : public Advancer {
  public:
-  BackwardEulerAdvancer(const SimTK::MultibodySystem& system, double step_s)
-      : stepper_(system, makeSettings(step_s)) {}
+  BackwardEulerAdvancer(const SimTK::MultibodySystem& system, double step_s, const disk::DiskForces* disks)
+      : stepper_(system, makeSettings(step_s), disks) {}
   void initialize(const SimTK::State& state) override { stepper_.initialize(state); }
   void stepTo(double time_s) override { stepper_.stepTo(time_s); }
   const SimTK::State& getState() const override { return stepper_.getState(); }
@@ -175,9 +175,22 @@ class BackwardEulerAdvancer final : public Advancer {
   void addStatistics(output::JsonValue* summary) const override {
     const integrate::BackwardEulerStats& stats = stepper_.getStats();
     summary->set("realizations", stats.realizations)
-        .set("newton_iterations", stats.newton_iterations)
+        .set("newton_iterations_total", stats.newton_iterations)
         .set("jacobian_updates", stats.jacobian_updates)
         .set("step_cuts", stats.step_cuts);
+    if (stats.factorizations > 0) {
+      output::JsonValue times = output::JsonValue::object();
+      times.set("assembly_s", stats.assembly_s)
+          .set("contact_s", stats.contact_s)
+          .set("factorization_s", stats.factorization_s)
+          .set("solve_s", stats.solve_s)
+          .set("rigid_s", stats.rigid_s);
+      summary->set("factorizations", stats.factorizations)
+          .set("contact_nodes_max", static_cast<long long>(stats.max_contact_nodes))
+          .set("contact_nodes_mean",
+               stats.steps > 0 ? static_cast<double>(stats.contact_nodes) / static_cast<double>(stats.steps) : 0.0)
+          .set("solver_time_breakdown_s", std::move(times));
+    }
   }
 
  private:
@@ -189,15 +202,13 @@ class BackwardEulerAdvancer final : public Advancer {
   integrate::BackwardEulerStepper stepper_;
 };
 
-std::unique_ptr<Advancer> makeAdvancer(const SimTK::MultibodySystem& system,
-                                       const scenario::Scenario& scenario) {
+std::unique_ptr<Advancer> makeAdvancer(const system::JawSystem& jaw, const scenario::Scenario& scenario) {
   if (scenario.integrator.type == scenario::IntegratorType::kBackwardEuler) {
-    return std::make_unique<BackwardEulerAdvancer>(system, scenario.step_s);
+    return std::make_unique<BackwardEulerAdvancer>(jaw.getSystem(), scenario.step_s, jaw.getDiskForces());
   }
-  return std::make_unique<SimbodyAdvancer>(system, integratorName(scenario.integrator.type),
+  return std::make_unique<SimbodyAdvancer>(jaw.getSystem(), integratorName(scenario.integrator.type),
                                            scenario.integrator.accuracy, scenario.step_s);
 }
-
 
 }  // namespace
 
@@ -238,6 +249,11 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
                       "the model has ligaments over wrap cylinders (Simbody cable paths), which only Simbody's "
                       "integrators keep current",
                       "use type=\"rk-merson\" or type=\"cpodes\" with this model");
+  JAWSIM_THROW_UNLESS(jaw.getDiskForces() == nullptr || scenario.integrator.type == scenario::IntegratorType::kBackwardEuler,
+                      scenario.source_file.string() + " <integrator>",
+                      "the model has FEM disks, which only jawsim's coupled backward Euler integrates (Simbody's "
+                      "integrators would leave them frozen, and are hopeless at their stiffness)",
+                      "use type=\"backward-euler\" (the default) with this model");
   SimTK::State state = jaw.makeInitialState();
   if (scenario.initial_pose.mandible_offset) {
     applyMandibleOffset(jaw, *scenario.initial_pose.mandible_offset, &state);
@@ -268,7 +284,7 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
     if (scenario.initial_pose.settle) {
       // Settle with zero excitation over [−T, 0], so the recorded run starts at t = 0.
       state.setTime(-scenario.initial_pose.settle_time_s);
-      std::unique_ptr<Advancer> settler = makeAdvancer(jaw.getSystem(), scenario);
+      std::unique_ptr<Advancer> settler = makeAdvancer(jaw, scenario);
       settler->initialize(state);
       settler->stepTo(0.0);
       steps += settler->getNumSteps();
@@ -276,7 +292,7 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
       state.setTime(0.0);
       summary.set("settle_time_s", scenario.initial_pose.settle_time_s);
     }
-    std::unique_ptr<Advancer> advancer = makeAdvancer(jaw.getSystem(), scenario);
+    std::unique_ptr<Advancer> advancer = makeAdvancer(jaw, scenario);
     advancer->initialize(state);
     output::ProgressReporter progress(options.progress, scenario.duration_s,
                                       options.interactive_progress);

@@ -78,6 +78,10 @@ JawSystem::JawSystem(std::shared_ptr<const model::JawModel> model,
   for (int i = 0; i < static_cast<int>(m.tooth_contacts.size()); ++i) {
     tooth_contacts_.push_back(contact::TmjSphereMeshContact::makeToothContact(forces_, m, i, mobilized_bodies_));
   }
+  if (!m.disks.empty()) {
+    disk_forces_ = disk::DiskForces(forces_, std::make_shared<const disk::DiskSet>(m, options.gravity), mobilized_bodies_);
+  }
+
   system_.realizeTopology();
 }
 

@@ -40,6 +40,10 @@ struct FemModelOptions {
   /// parts; more cores go to assembling the two disks concurrently), and meshes under 2048 tets
   /// run on one. Results are bitwise identical for any value.
   int num_threads = 0;
+  /// Node groups whose every pair gets a 3×3 block in the stiffness pattern beyond the mesh's
+  /// own coupling: forces that tie nodes the elements do not, such as a ligament attached to
+  /// several disk nodes through one point (its stiffness couples all of them). Indices < N.
+  std::vector<std::vector<int>> coupled_node_groups;
 };
 
 class FemModel {

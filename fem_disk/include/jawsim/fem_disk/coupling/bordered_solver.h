@@ -1,22 +1,28 @@
 #pragma once
 /// @file
-/// Solves the bordered (arrow) system of the coupled implicit step,
+/// Solves the bordered (arrow) system of the coupled implicit step, with one or more sparse FEM
+/// blocks (one per disk) sharing one border:
 ///
-///   [ A  B ] [x]   [f]
-///   [ E  C ] [y] = [g],
+///   [ A_1          B_1 ] [x_1]   [f_1]
+///   [      ⋱       ⋮   ] [ ⋮ ] = [ ⋮ ]
+///   [          A_k B_k ] [x_k]   [f_k]
+///   [ E_1  …   E_k C   ] [ y ]   [ g ]
 ///
-/// with A the sparse SPD FEM block (n × n, n ~ 10⁴; upper-triangular storage, factorised by
-/// CHOLMOD with its symbolic analysis reused), B (n × m) and E (m × n) the couplings to the m
-/// rigid unknowns (m ~ 6–12; E = Bᵀ in the symmetric case, but the rigid-body force derivatives
-/// from finite differences are not symmetric, so E is free), and C (m × m) the dense rigid block,
-/// which need not be symmetric or definite. By block elimination (Schur complement on A):
+/// Each A_i is a sparse SPD FEM block (n_i × n_i, n_i ~ 10⁴; upper-triangular storage, factorised
+/// by CHOLMOD with its symbolic analysis reused); B_i (n_i × m) and E_i (m × n_i) couple it to the
+/// m rigid unknowns (m ~ 6–12; E = Bᵀ in the symmetric case, but the rigid-body force derivatives
+/// from finite differences are not symmetric, so E is free), and C (m × m) is the dense rigid
+/// block, which need not be symmetric or definite. By block elimination (Schur complement):
 ///
-///   Z = A⁻¹ B                (m solves with A's factor),   S = C − E Z   (m × m, dense LU),
-///   x₀ = A⁻¹ f,   y = S⁻¹ (g − E x₀),   x = x₀ − Z y        (one more solve per right-hand side).
+///   Z_i = A_i⁻¹ B_i   (m solves per block),   S = C − Σ E_i Z_i   (m × m, dense LU),
+///   x⁰_i = A_i⁻¹ f_i,   y = S⁻¹ (g − Σ E_i x⁰_i),   x_i = x⁰_i − Z_i y.
 ///
-/// The system is nonsingular iff S is (given A SPD). The cost per new matrix is one numeric
-/// factorisation and m solves; each right-hand side then costs one solve — so a modified Newton
-/// that keeps the matrix reuses everything.
+/// The system is nonsingular iff S is (given every A_i SPD). The cost per new matrix is one
+/// numeric factorisation per block and m solves each; each right-hand side then costs one solve
+/// per block — so a modified Newton that keeps the matrix reuses everything. The blocks are
+/// independent, so their factorisations could run in parallel.
+
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
@@ -31,48 +37,63 @@ class BorderedSolver {
   /// Relative size below which the Schur complement counts as singular (see setBorder).
   static constexpr double kSingularTolerance = 1e-12;
 
-  /// Symbolic analysis of A's pattern (upper triangle). Once per pattern.
-  void analyzePattern(const SparseMatrix& A_upper);
-  /// Numeric factorisation of A with the analysed pattern (analysing first if needed). Returns
-  /// false if A is not positive definite (the border is then invalid until the next success).
-  bool factorize(const SparseMatrix& A_upper);
-  /// Sets the border for the current factor of A: B (n×m), E (m×n), C (m×m); forms Z = A⁻¹B and
-  /// the LU of S = C − E Z. Requires a successful `factorize`. Throws std::runtime_error if S is
-  /// numerically singular — its smallest singular value (estimated as rcond(S)·‖S‖₁) is at most
-  /// kSingularTolerance·(‖C‖₁ + ‖E Z‖₁) — since the coupled system then is.
+  /// A solver for `num_blocks` ≥ 1 FEM blocks.
+  explicit BorderedSolver(int num_blocks = 1);
+  int numBlocks() const { return static_cast<int>(blocks_.size()); }
+
+  /// Symbolic analysis of block `block`'s pattern (upper triangle). Once per pattern.
+  void analyzePattern(const SparseMatrix& A_upper, int block = 0);
+  /// Numeric factorisation of A_block with the analysed pattern (analysing first if needed).
+  /// Returns false if A is not positive definite (the border is then invalid until the next
+  /// success).
+  bool factorize(const SparseMatrix& A_upper, int block = 0);
+  /// Sets the border for the current factors: B_i (n_i×m), E_i (m×n_i) per block, C (m×m); forms
+  /// Z_i = A_i⁻¹B_i and the LU of S = C − Σ E_i Z_i. Requires every block factorised. Throws
+  /// std::runtime_error if S is numerically singular — its smallest singular value (estimated as
+  /// rcond(S)·‖S‖₁) is at most kSingularTolerance·(‖C‖₁ + ‖Σ E_i Z_i‖₁) — since the coupled
+  /// system then is.
+  void setBorders(const std::vector<Eigen::MatrixXd>& B, const std::vector<Eigen::MatrixXd>& E,
+                  const Eigen::Ref<const Eigen::MatrixXd>& C);
+  /// One block: B (n×m), E (m×n), C (m×m).
   void setBorder(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::MatrixXd>& E,
                  const Eigen::Ref<const Eigen::MatrixXd>& C);
-  /// The symmetric case E = Bᵀ.
+  /// One block, the symmetric case E = Bᵀ.
   void setBorder(const Eigen::Ref<const Eigen::MatrixXd>& B, const Eigen::Ref<const Eigen::MatrixXd>& C) {
     setBorder(B, B.transpose(), C);
   }
-  /// Sparse couplings (e.g. only the few disk nodes touched by ligaments and contact): densified
-  /// (Z = A⁻¹B is dense anyway).
+  /// One block, sparse couplings (e.g. only the few disk nodes touched by ligaments and contact):
+  /// densified (Z = A⁻¹B is dense anyway).
   void setBorder(const Eigen::SparseMatrix<double>& B, const Eigen::SparseMatrix<double>& E,
                  const Eigen::Ref<const Eigen::MatrixXd>& C);
 
-  /// Solves the bordered system for one right-hand side (f: n, g: m) with the current factor and
-  /// border.
+  /// Solves the bordered system for one right-hand side (f_i: n_i per block, g: m) with the
+  /// current factors and border.
+  void solve(const std::vector<Eigen::VectorXd>& f, const Eigen::VectorXd& g, std::vector<Eigen::VectorXd>* x,
+             Eigen::VectorXd* y);
+  /// One block.
   void solve(const Eigen::VectorXd& f, const Eigen::VectorXd& g, Eigen::VectorXd* x, Eigen::VectorXd* y);
 
-  /// n, the FE unknowns, and m, the border (rigid) unknowns, of the current border.
-  int numFemDofs() const { return static_cast<int>(Z_.rows()); }
+  /// n, the FE unknowns of block `block`, and m, the border (rigid) unknowns, of the current border.
+  int numFemDofs(int block = 0) const { return static_cast<int>(blocks_[block].n); }
   int numBorderDofs() const { return static_cast<int>(C_size_); }
-  /// S = C − E A⁻¹ B of the current border.
+  /// S = C − Σ E_i A_i⁻¹ B_i of the current border.
   const Eigen::MatrixXd& getSchurComplement() const { return S_; }
   /// LAPACK-style reciprocal condition estimate of S (1 for m = 0).
   double getSchurReciprocalCondition() const { return rcond_; }
-  /// The sparse Cholesky factor of A (e.g. to solve with A alone between border updates).
-  CholmodSolver& updFemSolver() { return cholmod_; }
+  /// The sparse Cholesky factor of A_block (e.g. to solve with A alone between border updates).
+  CholmodSolver& updFemSolver(int block = 0) { return *blocks_[block].cholmod; }
 
  private:
-  CholmodSolver cholmod_;
-  bool factorized_ = false;
+  struct Block {
+    std::unique_ptr<CholmodSolver> cholmod = std::make_unique<CholmodSolver>();
+    bool factorized = false;
+    Eigen::Index n = 0;
+    Eigen::MatrixXd Z;  ///< A⁻¹ B
+    Eigen::MatrixXd E;
+  };
+  std::vector<Block> blocks_;
   bool bordered_ = false;
-  Eigen::Index n_ = 0;
   Eigen::Index C_size_ = 0;
-  Eigen::MatrixXd Z_;  ///< A⁻¹ B
-  Eigen::MatrixXd E_;
   Eigen::MatrixXd S_;
   Eigen::PartialPivLU<Eigen::MatrixXd> lu_;
   double rcond_ = 1;

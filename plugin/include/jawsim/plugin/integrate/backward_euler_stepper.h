@@ -17,19 +17,40 @@
 /// z_i and t only) and convergent for the others (ż depending on q and u is iterated).
 /// A step whose Newton iteration fails or meets a non-finite value is retried at h/2, down to
 /// `min_step_s`; past that it throws std::runtime_error naming the time.
+///
+/// With FEM disks (disk::DiskForces) the step is the coupled one of DESIGN.md: the disks' node
+/// velocities v join u and z as unknowns (x_{n+1} = x_n + h v), and each Newton update solves
+/// the bordered system [A B; E C] (Δv, Δu) = −(r_v, r_u) by Schur complement
+/// (fem::BorderedSolver): A the sparse disk blocks (CHOLMOD), C = ∂r_u/∂u by finite
+/// differences, B by the same differences of the disk forces, E analytic (see disk_block.h).
+/// The matrix is kept across iterations and steps like the rigid Jacobian (modified Newton). An
+/// inverted element (J ≤ 0) at an iterate counts as a failed update: the update is halved, and
+/// the step cut; past the floor the error names the disk, the element and the time.
+
+#include <memory>
+#include <string>
+#include <vector>
 
 #include <Eigen/Core>
 #include <Eigen/LU>
 #include <Simbody.h>
 
+#include "jawsim/plugin/disk/disk_forces.h"
+
 namespace jawsim::plugin::integrate {
+
+namespace internal {
+class DiskBlock;
+}
 
 struct BackwardEulerSettings {
   double step_s = 1e-3;              ///< h, the fixed step
   double min_step_s = 1e-7;          ///< the smallest step a cut may reach
   double velocity_tolerance = 1e-9;  ///< Newton stops when ‖Δu‖∞ ≤ this + rel·‖u‖∞ (m/s, rad/s)
   double relative_tolerance = 1e-7;  ///< rel
-  int max_iterations = 12;           ///< Newton iterations per step before the step is cut
+  int max_iterations = 20;           ///< Newton iterations per step before the step is cut
+  /// Disk nodes: Newton stops when every node's position update h‖Δv‖∞ is below this [m].
+  double disk_position_tolerance_m = 1e-9;
 };
 
 struct BackwardEulerStats {
@@ -38,13 +59,33 @@ struct BackwardEulerStats {
   long long jacobian_updates = 0;    ///< finite-difference Jacobians formed
   long long step_cuts = 0;           ///< steps that failed and were halved
   long long realizations = 0;        ///< realize(Acceleration) calls
+  // With disks:
+  long long factorizations = 0;      ///< CHOLMOD factorisations of the disk blocks
+  long long contact_nodes = 0;       ///< penetrating disk nodes, summed over the accepted steps
+  int max_contact_nodes = 0;         ///< the most in one accepted step
+  double assembly_s = 0;             ///< wall time: disk material force and tangent
+  double contact_s = 0;              ///< wall time: contacts and ligaments
+  double factorization_s = 0;        ///< wall time: factorisations and Schur complements
+  double solve_s = 0;                ///< wall time: bordered solves
+  double rigid_s = 0;                ///< wall time: Simbody realizations (rigid forces, u̇, ż)
+};
+
+/// One accepted step's record (DESIGN.md: Newton iterations, contact count per step).
+struct BackwardEulerStepRecord {
+  double time_s = 0;                 ///< t_{n+1}
+  double step_s = 0;                 ///< h
+  int newton_iterations = 0;
+  int contact_nodes = 0;             ///< penetrating disk nodes at t_{n+1}
 };
 
 class BackwardEulerStepper {
  public:
   /// A stepper for `system` (which must outlive it) with `settings` (steps and the iteration
   /// limit must be positive: asserted); call initialize before stepTo.
-  BackwardEulerStepper(const SimTK::MultibodySystem& system, const BackwardEulerSettings& settings);
+  /// `disks`, when given (it must outlive the stepper too), makes the step the coupled one.
+  BackwardEulerStepper(const SimTK::MultibodySystem& system, const BackwardEulerSettings& settings,
+                       const disk::DiskForces* disks = nullptr);
+  ~BackwardEulerStepper();
 
   /// Starts from `state` (copied).
   void initialize(const SimTK::State& state);
@@ -54,27 +95,37 @@ class BackwardEulerStepper {
   const SimTK::State& getState() const { return state_; }
   /// Counters since the last initialize (steps, Newton iterations, Jacobians, cuts, realizations).
   const BackwardEulerStats& getStats() const { return stats_; }
+  /// The accepted steps since the last call, in order (the caller drains them).
+  std::vector<BackwardEulerStepRecord> takeStepRecords();
 
  private:
   /// One step of size h from state_; false (state_ unchanged) when Newton fails.
   bool tryStep(double h);
   bool tryNewton(double h);
-  /// Evaluates at (u, z): the residuals r_u = u − u_n − h·u̇ and r_z likewise; returns ‖r_u‖∞,
-  /// or +∞ when anything is non-finite.
-  double calcResidual(const SimTK::Vector& u, const SimTK::Vector& z, double h,
-                      Eigen::VectorXd* r_u, Eigen::VectorXd* r_z);
+  /// The Newton iterate: rigid mobilities, Z states, disk node velocities, and its residuals.
+  struct Iterate {
+    SimTK::Vector u, z;
+    std::vector<Eigen::VectorXd> v;
+    Eigen::VectorXd r_u, r_z;
+    std::vector<Eigen::VectorXd> r_v;
+    double residual = 0;  ///< max(‖r_u‖∞, max ‖M⁻¹r_v‖∞)
+  };
+  /// Evaluates `it` (sets trial_ to it, realizes): its residuals r_u = u − u_n − h·u̇, r_z
+  /// likewise and r_v (disk_block.h); its residual is +∞ when anything is non-finite or an
+  /// element inverted.
+  void calcResidual(double h, Iterate* it);
   /// Makes the (realized) trial the state at t_n + h.
   bool acceptTrial(int iterations);
   /// A step of h, cut into halves (recursively) while a part fails.
   void advance(double h);
   /// Sets t_n + h, q = q_n + h N(q_n) u (quaternions normalised), u and z into trial_.
-  void setTrial(const SimTK::Vector& u, const SimTK::Vector& z, double h);
+  void setTrial(const Iterate& it, double h);
   /// setTrial, then realizes trial_ to Acceleration.
-  void evaluate(const SimTK::Vector& u, const SimTK::Vector& z, double h);
-  /// Forms ∂r_u/∂u and the diagonal of ∂r_z/∂z at (u, z) by forward differences from the
-  /// residuals r_u, r_z already evaluated there.
-  void updateJacobian(const SimTK::Vector& u, const SimTK::Vector& z, double h,
-                      const Eigen::VectorXd& r_u, const Eigen::VectorXd& r_z);
+  void evaluate(const Iterate& it, double h);
+  /// Forms ∂r_u/∂u and the diagonal of ∂r_z/∂z at `it` (evaluated) by forward differences from
+  /// its residuals, and with disks the coupled matrix (`at_predictor`: a step's first, see
+  /// DiskBlock::kAnticipatedContactFraction). False when the matrix is unusable.
+  bool updateJacobian(double h, Iterate* it, bool at_predictor);
 
   const SimTK::MultibodySystem& system_;
   BackwardEulerSettings settings_;
@@ -86,7 +137,10 @@ class BackwardEulerStepper {
   double jacobian_h_ = 0;       ///< the step the Jacobian was formed for
   bool jacobian_valid_ = false;
   bool trial_is_iterate_ = false; ///< trial_ is realized at the current Newton iterate
+  std::unique_ptr<internal::DiskBlock> disk_block_;  ///< null without disks
+  std::string last_failure_;    ///< why the last step failed (for the error past the floor)
   BackwardEulerStats stats_;
+  std::vector<BackwardEulerStepRecord> records_;
 };
 
 }  // namespace jawsim::plugin::integrate

@@ -19,6 +19,7 @@
 
 #include "jawsim/plugin/contact/bite_plane_contact.h"
 #include "jawsim/plugin/contact/tmj_sphere_mesh_contact.h"
+#include "jawsim/plugin/disk/disk_forces.h"
 #include "jawsim/plugin/ligament/cable_ligament.h"
 #include "jawsim/plugin/ligament/segmented_ligament.h"
 #include "jawsim/plugin/muscle/excitation_source.h"
@@ -94,6 +95,10 @@ class JawSystem {
   /// data only Simbody's own integrators keep current (see segmented_ligament.h).
   bool usesCablePaths() const { return !cable_ligaments_.empty(); }
 
+  /// The FEM disks in the state (node positions and velocities, contacts, disk ligaments), or
+  /// null when the model has no disks.
+  const disk::DiskForces* getDiskForces() const { return disk_forces_.isEmptyHandle() ? nullptr : &disk_forces_; }
+
  private:
   std::shared_ptr<const model::JawModel> model_;
   std::shared_ptr<const muscle::ExcitationSource> excitations_;
@@ -116,6 +121,7 @@ class JawSystem {
   std::vector<contact::TmjSphereMeshContact> tmj_contacts_;  ///< [tmj contacts]
   std::vector<contact::BitePlaneContact> bite_planes_;       ///< [bite planes]
   std::vector<contact::TmjSphereMeshContact> tooth_contacts_;  ///< [tooth contacts]
+  disk::DiskForces disk_forces_;                             ///< empty without disks
 };
 
 }  // namespace jawsim::plugin::system

@@ -1,0 +1,118 @@
+#pragma once
+/// @file
+/// The FEM-disk block of the coupled backward-Euler step (DESIGN.md, "The coupled implicit step").
+///
+/// Per disk d with lumped mass M, internal force f_int(x), Rayleigh damping αM + βK, weight f_g
+/// and the contact and ligament forces f_ext(x, v, q, u) (disk::DiskForces), the step's unknown
+/// is v = v_{n+1}, with x = x_n + h v and the residual (force form, N·s)
+///
+///   r_v = M (v − v_n) − h [f_int(x) + f_g + f_ext − (αM + βK) v].
+///
+/// Its Newton matrix blocks, for the bordered solve with the rigid mobilities u:
+///   A = ∂r_v/∂v = (1 + hα) M + (h² + hβ) K − h² ∂f_ext/∂x − h ∂f_ext/∂v    (sparse, SPD;
+///                                   plus the predicted contacts, see kAnticipatedContactFraction)
+///   B = ∂r_v/∂u = −h ∂f_ext/∂u     by forward differences of f_ext through Simbody's realize
+///                                   (the same perturbed realizations that form ∂r_u/∂u)
+///   E = ∂r_u/∂v = −h M_r⁻¹ J_bᵀ (∂W_b/∂v + h ∂W_b/∂x)   (analytic: W_b the disk's spatial
+///                                   force on rigid body b, J_b its frame Jacobian, M_r the
+///                                   rigid mass matrix)
+/// where r_u = u − u_n − h u̇ is the rigid residual of BackwardEulerStepper. K is the material
+/// tangent held from the last matrix (β uses it; β = 0 in the lineage's models).
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Simbody.h>
+
+#include "jawsim/fem_disk/assembly/fem_assembly.h"
+#include "jawsim/fem_disk/coupling/bordered_solver.h"
+#include "jawsim/plugin/disk/disk_forces.h"
+
+namespace jawsim::plugin::integrate::internal {
+
+/// The disks' part of BackwardEulerStepper's coupled Newton step (see the file comment).
+
+/// Wall times of the disk block's stages [s], accumulated.
+struct DiskBlockTimes {
+  double assembly_s = 0;       ///< material force and tangent (calcFemState)
+  double contact_s = 0;        ///< contacts and ligaments (DiskForces evaluations)
+  double factorization_s = 0;  ///< CHOLMOD factorisations and the border (A⁻¹B, S)
+  double solve_s = 0;          ///< bordered solves
+};
+
+class DiskBlock {
+ public:
+  /// With `anticipate_contacts`, nodes closer to a layer than this fraction of its thickness, not
+  /// yet touching it, get the law's first-contact stiffness K/h·A·nnᵀ in A (a predicted active
+  /// set; the residual stays exact, so only the convergence path changes). The stepper asks for
+  /// it in a step's first matrix only, formed at the explicit predictor, which has not seen the
+  /// contacts the step will make; a refresh later in the step is the exact tangent, since the
+  /// predicted stiffness of a node that stays clear slows its convergence.
+  static constexpr double kAnticipatedContactFraction = 0.25;
+
+  DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks);
+
+  int numDisks() const { return static_cast<int>(fem_data_.size()); }
+  /// The disks' velocities in `state` (the predictor of a step).
+  std::vector<Eigen::VectorXd> getVelocities(const SimTK::State& state) const;
+  /// Writes x = x_n + h v and v into `trial` (x_n from `state_n`).
+  void setTrial(const SimTK::State& state_n, const std::vector<Eigen::VectorXd>& v, double h,
+                SimTK::State* trial) const;
+  /// Evaluates the contacts of `trial` (realized to Velocity) and times it.
+  void evaluateContacts(const SimTK::State& trial);
+  /// r_v per disk at the realized `trial`; returns max_d ‖M⁻¹ r_v‖∞ [m/s], the velocity-scaled
+  /// size comparable to the rigid residual, or +∞ for a non-finite value or an inverted element
+  /// (then getInvertedElement names it).
+  double calcResidual(const SimTK::State& state_n, const SimTK::State& trial, const std::vector<Eigen::VectorXd>& v,
+                      double h, std::vector<Eigen::VectorXd>* r_v);
+
+  /// At the realized Newton iterate `trial`: forms A and E and keeps the node forces that the
+  /// border columns are differenced against.
+  void beginMatrix(const SimTK::State& trial, double h, bool anticipate_contacts);
+  /// Column j of B from `perturbed` (the iterate with u_j + du, realized to Velocity).
+  void setBorderColumn(const SimTK::State& perturbed, int j, double du, double h);
+  /// Factorises every A and forms the Schur complement with the rigid block C = ∂r_u/∂u; false
+  /// when an A is not positive definite or S is singular.
+  bool endMatrix(const Eigen::MatrixXd& C);
+  /// The Newton update: solves [A B; E C] (dv, du) = −(r_v, r_u).
+  void solve(const std::vector<Eigen::VectorXd>& r_v, const Eigen::VectorXd& r_u, std::vector<Eigen::VectorXd>* dv,
+             Eigen::VectorXd* du);
+
+  /// The disk and element of the last residual's first inverted element, or −1.
+  int getInvertedDisk() const { return inverted_disk_; }
+  int getInvertedElement() const { return inverted_element_; }
+  /// "disk 'name' (mesh): tet e inverted (J <= 0)" for the last inversion.
+  std::string describeInversion() const;
+  /// Penetrating contact nodes at the last evaluated trial, over all contacts.
+  int getContactCount() const { return contact_count_; }
+  long long getFactorizations() const { return factorizations_; }
+  const DiskBlockTimes& getTimes() const { return times_; }
+  /// The blocks of the last matrix (for diagnostics and tests): A (upper triangle), B, E.
+  const fem::SparseMatrix& getMatrixA(int disk) const { return matrix_[disk]; }
+  const Eigen::MatrixXd& getBorderB(int disk) const { return border_B_[disk]; }
+  const Eigen::MatrixXd& getBorderE(int disk) const { return border_E_[disk]; }
+
+ private:
+  void addContactBlocks(int disk, const SimTK::State& trial, const disk::DiskEvaluation& evaluation, double h,
+                        bool anticipate);
+  void addLigamentBlocks(int disk, const disk::DiskEvaluation& evaluation, double h);
+  void addBodyCoupling(const SimTK::State& trial, int body, int disk, const Eigen::MatrixXd& wrench_jacobian,
+                       double h);
+
+  const SimTK::MultibodySystem& system_;
+  const disk::DiskForces& disks_;
+  std::vector<fem::FemData> fem_data_;          ///< [disks] scratch of calcFemState
+  std::vector<fem::SparseMatrix> stiffness_;    ///< [disks] K held from the last matrix (β term)
+  std::vector<fem::SparseMatrix> matrix_;       ///< [disks] A
+  std::vector<std::vector<int>> diagonal_;      ///< [disks][3N] value positions of A's diagonal
+  std::vector<Eigen::MatrixXd> border_B_;       ///< [disks] 3N × nu
+  std::vector<Eigen::MatrixXd> border_E_;       ///< [disks] nu × 3N
+  std::vector<Eigen::VectorXd> base_force_;     ///< [disks] f_ext at the iterate
+  fem::BorderedSolver solver_;
+  int inverted_disk_ = -1, inverted_element_ = -1;
+  int contact_count_ = 0;
+  long long factorizations_ = 0;
+  DiskBlockTimes times_;
+};
+
+}  // namespace jawsim::plugin::integrate::internal

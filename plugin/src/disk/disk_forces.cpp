@@ -1,0 +1,204 @@
+#include "jawsim/plugin/disk/disk_forces.h"
+
+#include <utility>
+
+#include "jawsim/fem_disk/core/error.h"
+#include "jawsim/plugin/simbody_conversions.h"
+
+namespace jawsim::plugin::disk {
+namespace internal {
+
+using SimTK::Stage;
+using SimTK::State;
+using SimTK::Value;
+
+class DiskForcesImpl : public SimTK::Force::Custom::Implementation {
+ public:
+  DiskForcesImpl(SimTK::SubsystemIndex forces, std::shared_ptr<const DiskSet> disks,
+                 std::vector<SimTK::MobilizedBody> mobilized_bodies)
+      : forces_(forces), disks_(std::move(disks)), mobilized_bodies_(std::move(mobilized_bodies)) {}
+
+  const DiskSet& getDiskSet() const { return *disks_; }
+  const SimTK::MobilizedBody& getMobilizedBody(int body) const {
+    JAWSIM_ASSERT(body >= 0 && body < static_cast<int>(mobilized_bodies_.size()));
+    return mobilized_bodies_[body];
+  }
+
+  void realizeTopology(State& state) const override {
+    const int n = disks_->numDisks();
+    positions_.resize(n);
+    velocities_.resize(n);
+    for (int d = 0; d < n; ++d) {
+      const fem::FemModel& fem = *disks_->getDisks()[d].fem;
+      positions_[d] = state.allocateDiscreteVariable(forces_, Stage::Position,
+                                                     new Value<Eigen::VectorXd>(fem.getRestPositions()));
+      velocities_[d] = state.allocateDiscreteVariable(
+          forces_, Stage::Velocity, new Value<Eigen::VectorXd>(Eigen::VectorXd::Zero(fem.numDofs())));
+    }
+    evaluation_ = state.allocateLazyCacheEntry(forces_, Stage::Velocity, new Value<DiskEvaluation>());
+  }
+
+  const Eigen::VectorXd& getPositions(const State& state, int disk) const {
+    return Value<Eigen::VectorXd>::downcast(state.getDiscreteVariable(forces_, positions_[checked(disk)])).get();
+  }
+  const Eigen::VectorXd& getVelocities(const State& state, int disk) const {
+    return Value<Eigen::VectorXd>::downcast(state.getDiscreteVariable(forces_, velocities_[checked(disk)])).get();
+  }
+  Eigen::VectorXd& updPositions(State& state, int disk) const {
+    return Value<Eigen::VectorXd>::updDowncast(state.updDiscreteVariable(forces_, positions_[checked(disk)])).upd();
+  }
+  Eigen::VectorXd& updVelocities(State& state, int disk) const {
+    return Value<Eigen::VectorXd>::updDowncast(state.updDiscreteVariable(forces_, velocities_[checked(disk)])).upd();
+  }
+
+  fem::RigidPose getPose(const State& state, int body) const {
+    const SimTK::Transform& X_GB = getMobilizedBody(body).getBodyTransform(state);
+    fem::RigidPose pose;
+    pose.rotation = toEigen(X_GB.R());
+    pose.translation = toEigen(X_GB.p());
+    return pose;
+  }
+  fem::RigidTwist getTwist(const State& state, int body) const {
+    const SimTK::SpatialVec& V_GB = getMobilizedBody(body).getBodyVelocity(state);
+    fem::RigidTwist twist;
+    twist.angular = toEigen(V_GB[0]);
+    twist.linear = toEigen(V_GB[1]);
+    return twist;
+  }
+
+  const DiskEvaluation& getEvaluation(const State& state) const {
+    if (!state.isCacheValueRealized(forces_, evaluation_)) {
+      DiskEvaluation& evaluation =
+          Value<DiskEvaluation>::updDowncast(state.updCacheEntry(forces_, evaluation_)).upd();
+      evaluate(state, &evaluation);
+      state.markCacheValueRealized(forces_, evaluation_);
+    }
+    return Value<DiskEvaluation>::downcast(state.getCacheEntry(forces_, evaluation_)).get();
+  }
+
+  void calcForce(const State& state, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
+                 SimTK::Vector&) const override {
+    const DiskEvaluation& evaluation = getEvaluation(state);
+    const auto& contacts = disks_->getContacts();
+    for (size_t c = 0; c < contacts.size(); ++c) {
+      getMobilizedBody(contacts[c].body).applyBodyForce(state, evaluation.contact_body_force_G[c], body_forces);
+    }
+    const auto& ligaments = disks_->getLigaments();
+    for (size_t l = 0; l < ligaments.size(); ++l) {
+      getMobilizedBody(ligaments[l].body).applyBodyForce(state, evaluation.ligament_body_force_G[l], body_forces);
+    }
+  }
+
+  // The work of the contact and ligament forces is dissipative or stored in the disks; the
+  // elastic-foundation energy is reported by the outputs, not as Simbody potential energy.
+  SimTK::Real calcPotentialEnergy(const State&) const override { return 0; }
+
+ private:
+  int checked(int disk) const {
+    JAWSIM_ASSERT(disk >= 0 && disk < disks_->numDisks());
+    return disk;
+  }
+
+  void evaluate(const State& state, DiskEvaluation* evaluation) const {
+    const auto& disks = disks_->getDisks();
+    const auto& contacts = disks_->getContacts();
+    const auto& ligaments = disks_->getLigaments();
+    evaluation->contacts.resize(contacts.size());
+    evaluation->ligaments.resize(ligaments.size());
+    evaluation->contact_body_force_G.resize(contacts.size());
+    evaluation->ligament_body_force_G.resize(ligaments.size());
+    evaluation->node_force_N.resize(disks.size());
+    for (size_t d = 0; d < disks.size(); ++d) {
+      evaluation->node_force_N[d].setZero(disks[d].fem->numDofs());
+    }
+    Eigen::VectorXd surface_x, surface_v;
+    for (size_t c = 0; c < contacts.size(); ++c) {
+      const DiskContactPair& pair = contacts[c];
+      const DiskBody& disk = disks[pair.disk];
+      const Eigen::VectorXd& x = getPositions(state, pair.disk);
+      const Eigen::VectorXd& v = getVelocities(state, pair.disk);
+      const int num_surface = static_cast<int>(disk.surface_to_node.size());
+      surface_x.resize(3 * num_surface);
+      surface_v.resize(3 * num_surface);
+      for (int k = 0; k < num_surface; ++k) {
+        surface_x.segment<3>(3 * k) = x.segment<3>(3 * disk.surface_to_node[k]);
+        surface_v.segment<3>(3 * k) = v.segment<3>(3 * disk.surface_to_node[k]);
+      }
+      fem::EfContactData& data = evaluation->contacts[c];
+      fem::calcEfContact(*pair.layer, pair.law, disk.surface, getPose(state, pair.body), surface_x, surface_v,
+                         getTwist(state, pair.body), pair.options, &data);
+      Eigen::VectorXd& node_force = evaluation->node_force_N[pair.disk];
+      for (int k = 0; k < num_surface; ++k) {
+        if (!data.in_contact[k]) continue;
+        node_force.segment<3>(3 * disk.surface_to_node[k]) += Eigen::Map<const Eigen::Vector3d>(&data.force[3 * k]);
+      }
+      evaluation->contact_body_force_G[c] = SimTK::SpatialVec(toVec3(data.body_moment), toVec3(data.body_force));
+    }
+    fem::NodeLigamentOptions options;
+    for (size_t l = 0; l < ligaments.size(); ++l) {
+      const DiskLigamentPair& pair = ligaments[l];
+      fem::NodeLigamentData& data = evaluation->ligaments[l];
+      fem::calcNodeLigament(pair.ligament, getPose(state, pair.body), getTwist(state, pair.body),
+                            getPositions(state, pair.disk), getVelocities(state, pair.disk), options, &data);
+      pair.ligament.attachment.addForceToNodes(data.point_force, evaluation->node_force_N[pair.disk]);
+      evaluation->ligament_body_force_G[l] =
+          SimTK::SpatialVec(toVec3(data.body_spatial_force.head<3>()), toVec3(data.body_spatial_force.tail<3>()));
+    }
+  }
+
+  SimTK::SubsystemIndex forces_;
+  std::shared_ptr<const DiskSet> disks_;
+  std::vector<SimTK::MobilizedBody> mobilized_bodies_;
+  // Topology "cache": filled in realizeTopology, constant afterwards (Simbody's convention).
+  mutable std::vector<SimTK::DiscreteVariableIndex> positions_, velocities_;
+  mutable SimTK::CacheEntryIndex evaluation_;
+};
+
+}  // namespace internal
+
+DiskForces::DiskForces(SimTK::GeneralForceSubsystem& forces, std::shared_ptr<const DiskSet> disks,
+                       std::vector<SimTK::MobilizedBody> mobilized_bodies)
+    : SimTK::Force::Custom(forces, new internal::DiskForcesImpl(forces.getMySubsystemIndex(), std::move(disks),
+                                                                 std::move(mobilized_bodies))) {}
+
+const internal::DiskForcesImpl& DiskForces::getDiskImpl() const {
+  return dynamic_cast<const internal::DiskForcesImpl&>(getImplementation());
+}
+
+const DiskSet& DiskForces::getDiskSet() const { return getDiskImpl().getDiskSet(); }
+const Eigen::VectorXd& DiskForces::getNodePositions(const SimTK::State& state, int disk) const {
+  return getDiskImpl().getPositions(state, disk);
+}
+const Eigen::VectorXd& DiskForces::getNodeVelocities(const SimTK::State& state, int disk) const {
+  return getDiskImpl().getVelocities(state, disk);
+}
+void DiskForces::setNodePositions(SimTK::State& state, int disk, const Eigen::VectorXd& x) const {
+  Eigen::VectorXd& target = getDiskImpl().updPositions(state, disk);
+  JAWSIM_ASSERT(x.size() == target.size());
+  target = x;
+}
+void DiskForces::setNodeVelocities(SimTK::State& state, int disk, const Eigen::VectorXd& v) const {
+  Eigen::VectorXd& target = getDiskImpl().updVelocities(state, disk);
+  JAWSIM_ASSERT(v.size() == target.size());
+  target = v;
+}
+Eigen::VectorXd& DiskForces::updNodePositions(SimTK::State& state, int disk) const {
+  return getDiskImpl().updPositions(state, disk);
+}
+Eigen::VectorXd& DiskForces::updNodeVelocities(SimTK::State& state, int disk) const {
+  return getDiskImpl().updVelocities(state, disk);
+}
+const DiskEvaluation& DiskForces::getEvaluation(const SimTK::State& state) const {
+  return getDiskImpl().getEvaluation(state);
+}
+fem::RigidPose DiskForces::getBodyPose(const SimTK::State& state, int body) const {
+  return getDiskImpl().getPose(state, body);
+}
+fem::RigidTwist DiskForces::getBodyTwist(const SimTK::State& state, int body) const {
+  return getDiskImpl().getTwist(state, body);
+}
+const SimTK::MobilizedBody& DiskForces::getMobilizedBody(int body) const {
+  return getDiskImpl().getMobilizedBody(body);
+}
+
+}  // namespace jawsim::plugin::disk

@@ -1,0 +1,105 @@
+#include "jawsim/plugin/disk/disk_set.h"
+
+#include "jawsim/fem_disk/core/error.h"
+#include "jawsim/fem_disk/material/mooney_rivlin.h"
+#include "jawsim/fem_disk/material/volumetric_energy.h"
+#include "jawsim/fem_disk/mesh/surface_extraction.h"
+
+namespace jawsim::plugin::disk {
+namespace {
+
+DiskBody makeDiskBody(const model::JawModel& model, int d, bool gravity) {
+  const model::Disk& disk = model.disks[d];
+  const std::string where = "disk '" + disk.name + "' (" + disk.mesh_file.string() + ")";
+  DiskBody body;
+  body.name = disk.name;
+  body.side = disk.side;
+  auto material = std::make_shared<fem::MooneyRivlinMaterial>(
+      disk.material.c1_pa, disk.material.c2_pa,
+      fem::VolumetricEnergy(fem::VolumetricLaw::kQuadratic, disk.material.bulk_modulus_pa));
+  fem::FemModelOptions options;
+  options.volumetric = disk.material.nodal_volumetric ? fem::VolumetricFormulation::kNodal
+                                                      : fem::VolumetricFormulation::kElement;
+  options.rayleigh_mass_per_s = disk.rayleigh_mass_per_s;
+  options.rayleigh_stiffness_s = disk.rayleigh_stiffness_s;
+  for (const model::DiskLigament& ligament : model.disk_ligaments) {
+    if (ligament.disk == d) options.coupled_node_groups.push_back(ligament.nodes);
+  }
+  // The density follows from the mass: build once with unit density to measure the volume.
+  double volume_m3 = 0;
+  {
+    const fem::TetMesh& mesh = disk.rest_mesh_G_m;
+    for (int e = 0; e < mesh.numTets(); ++e) {
+      const Eigen::Vector3d a = mesh.nodes.col(mesh.tets(0, e));
+      volume_m3 += (mesh.nodes.col(mesh.tets(1, e)) - a)
+                       .dot((mesh.nodes.col(mesh.tets(2, e)) - a).cross(mesh.nodes.col(mesh.tets(3, e)) - a)) /
+                   6;
+    }
+  }
+  JAWSIM_THROW_UNLESS(volume_m3 > 0 && disk.mass_kg > 0, where, "the disk has no positive volume or mass",
+                      "give a positively oriented tet mesh and mass_kg > 0");
+  options.density_kg_per_m3 = disk.mass_kg / volume_m3;
+  body.fem = std::make_shared<fem::FemModel>(disk.rest_mesh_G_m, material, options, where);
+  fem::ExtractedSurface extracted = fem::extractSurface(disk.rest_mesh_G_m);
+  body.surface_to_node = std::move(extracted.surface_to_node);
+  body.surface = fem::makeEfNodeSurface(extracted.surface, where + " surface");
+  body.gravity_force_N.resize(body.fem->numDofs());
+  const Eigen::VectorXd& mass = body.fem->getLumpedMass();
+  for (int n = 0; n < body.fem->numNodes(); ++n) {
+    body.gravity_force_N.segment<3>(3 * n) = mass[n] * (gravity ? model.gravity_G_m_per_s2 : Eigen::Vector3d::Zero());
+  }
+  body.rayleigh_mass_per_s = disk.rayleigh_mass_per_s;
+  body.rayleigh_stiffness_s = disk.rayleigh_stiffness_s;
+  return body;
+}
+
+}  // namespace
+
+DiskSet::DiskSet(const model::JawModel& model, bool gravity) {
+  for (int d = 0; d < static_cast<int>(model.disks.size()); ++d) disks_.push_back(makeDiskBody(model, d, gravity));
+  for (const model::DiskContact& contact : model.disk_contacts) {
+    const model::Cartilage& cartilage = model.cartilages[contact.cartilage];
+    JAWSIM_ASSERT(cartilage.layer != nullptr);
+    fem::EfContactOptions options;
+    options.area_mode = contact.area_mode;
+    contacts_.push_back({contact.name, contact.disk, cartilage.body, cartilage.layer,
+                         fem::ElasticFoundationLaw(cartilage.law, "cartilage '" + cartilage.name + "'"), options});
+  }
+  for (const model::DiskLigament& ligament : model.disk_ligaments) {
+    const int num_nodes = disks_[ligament.disk].fem->numNodes();
+    const std::string where = "disk ligament '" + ligament.name + "'";
+    fem::NodeLigament node_ligament{
+        ligament.name,
+        ligament.weights.empty()
+            ? fem::DistributedAttachment::makeUniform(ligament.nodes, num_nodes, where)
+            : fem::DistributedAttachment(ligament.nodes, ligament.weights, num_nodes, where),
+        ligament.anchor.body == 0 ? fem::LigamentAnchorFrame::kWorld : fem::LigamentAnchorFrame::kBody,
+        ligament.anchor.p_B_m,
+        ligament.has_wrap_cylinder,
+        {},
+        {ligament.stiffness_N_per_m, ligament.damping_Ns_per_m, ligament.rest_length_m, ligament.blend_fraction}};
+    if (ligament.anchor.body == 0) {
+      // The root body is the world: its frame is G (the skull), so a body point is a world point.
+      Eigen::Matrix3d R_GB;
+      Eigen::Vector3d p_GB;
+      model::calcInitialBodyPose(model, 0, &R_GB, &p_GB);
+      node_ligament.anchor_point = R_GB * ligament.anchor.p_B_m + p_GB;
+    }
+    if (ligament.has_wrap_cylinder) {
+      node_ligament.wrap_cylinder.center = ligament.wrap_cylinder.p_B_center_m;
+      node_ligament.wrap_cylinder.axis = ligament.wrap_cylinder.axis_B;
+      node_ligament.wrap_cylinder.radius_m = ligament.wrap_cylinder.radius_m;
+    }
+    fem::validateNodeLigament(node_ligament, where);
+    ligaments_.push_back({ligament.name, ligament.disk, ligament.anchor.body, std::move(node_ligament)});
+  }
+}
+
+int DiskSet::findDiskOnSide(const std::string& side) const {
+  for (int d = 0; d < numDisks(); ++d) {
+    if (disks_[d].side == side) return d;
+  }
+  return -1;
+}
+
+}  // namespace jawsim::plugin::disk

@@ -1,0 +1,292 @@
+#include "jawsim/plugin/integrate/disk_block.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+
+#include "jawsim/fem_disk/core/error.h"
+
+namespace jawsim::plugin::integrate::internal {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
+  Eigen::Matrix3d s;
+  s << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return s;
+}
+
+}  // namespace
+
+DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks)
+    : system_(system), disks_(disks), solver_(std::max(1, disks.getDiskSet().numDisks())) {
+  for (const disk::DiskBody& body : disks.getDiskSet().getDisks()) {
+    const fem::FemModel& fem = *body.fem;
+    fem_data_.emplace_back(fem);
+    stiffness_.push_back(fem.getStiffnessPattern());
+    matrix_.push_back(fem.getStiffnessPattern());
+    std::vector<int> diagonal(fem.numDofs());
+    const fem::SparseMatrix& pattern = fem.getStiffnessPattern();
+    for (int c = 0; c < fem.numDofs(); ++c) {
+      // Upper storage, sorted rows: the diagonal is the last entry of its column.
+      diagonal[c] = pattern.outerIndexPtr()[c + 1] - 1;
+      JAWSIM_ASSERT(pattern.innerIndexPtr()[diagonal[c]] == c);
+    }
+    diagonal_.push_back(std::move(diagonal));
+    solver_.analyzePattern(pattern, static_cast<int>(matrix_.size()) - 1);
+  }
+  border_B_.resize(numDisks());
+  border_E_.resize(numDisks());
+  base_force_.resize(numDisks());
+}
+
+std::vector<Eigen::VectorXd> DiskBlock::getVelocities(const SimTK::State& state) const {
+  std::vector<Eigen::VectorXd> v;
+  for (int d = 0; d < numDisks(); ++d) v.push_back(disks_.getNodeVelocities(state, d));
+  return v;
+}
+
+void DiskBlock::setTrial(const SimTK::State& state_n, const std::vector<Eigen::VectorXd>& v, double h,
+                         SimTK::State* trial) const {
+  for (int d = 0; d < numDisks(); ++d) {
+    disks_.updNodePositions(*trial, d) = disks_.getNodePositions(state_n, d) + h * v[d];
+    disks_.updNodeVelocities(*trial, d) = v[d];
+  }
+}
+
+void DiskBlock::evaluateContacts(const SimTK::State& trial) {
+  const Clock::time_point start = Clock::now();
+  const disk::DiskEvaluation& evaluation = disks_.getEvaluation(trial);
+  times_.contact_s += secondsSince(start);
+  contact_count_ = 0;
+  for (const fem::EfContactData& data : evaluation.contacts) contact_count_ += data.num_contacts;
+}
+
+double DiskBlock::calcResidual(const SimTK::State& state_n, const SimTK::State& trial,
+                               const std::vector<Eigen::VectorXd>& v, double h, std::vector<Eigen::VectorXd>* r_v) {
+  const disk::DiskEvaluation& evaluation = disks_.getEvaluation(trial);
+  r_v->resize(numDisks());
+  inverted_disk_ = inverted_element_ = -1;
+  double merit = 0;
+  for (int d = 0; d < numDisks(); ++d) {
+    const disk::DiskBody& body = disks_.getDiskSet().getDisks()[d];
+    const fem::FemModel& fem = *body.fem;
+    const Clock::time_point start = Clock::now();
+    fem::calcFemState(fem, disks_.getNodePositions(trial, d), fem::AssemblyOutput::kForce, &fem_data_[d]);
+    times_.assembly_s += secondsSince(start);
+    if (fem_data_[d].first_invalid_element >= 0) {
+      inverted_disk_ = d;
+      inverted_element_ = fem_data_[d].first_invalid_element;
+      return std::numeric_limits<double>::infinity();
+    }
+    const Eigen::VectorXd& mass = fem.getLumpedMass();
+    const Eigen::VectorXd& v_n = disks_.getNodeVelocities(state_n, d);
+    Eigen::VectorXd force = fem_data_[d].internal_force + body.gravity_force_N + evaluation.node_force_N[d];
+    if (body.rayleigh_stiffness_s != 0) {
+      const Eigen::VectorXd Kv = stiffness_[d].selfadjointView<Eigen::Upper>() * v[d];
+      force -= body.rayleigh_stiffness_s * Kv;
+    }
+    Eigen::VectorXd& r = (*r_v)[d];
+    r.resize(fem.numDofs());
+    for (int n = 0; n < fem.numNodes(); ++n) {
+      for (int i = 0; i < 3; ++i) {
+        const int k = 3 * n + i;
+        r[k] = mass[n] * (v[d][k] - v_n[k]) - h * (force[k] - body.rayleigh_mass_per_s * mass[n] * v[d][k]);
+        merit = std::max(merit, std::abs(r[k]) / mass[n]);
+      }
+    }
+  }
+  return std::isfinite(merit) ? merit : std::numeric_limits<double>::infinity();
+}
+
+std::string DiskBlock::describeInversion() const {
+  if (inverted_disk_ < 0) return "no element inverted";
+  const disk::DiskBody& body = disks_.getDiskSet().getDisks()[inverted_disk_];
+  return "disk '" + body.name + "': tet " + std::to_string(inverted_element_) +
+         " inverted (J <= 0); a smaller step, a stiffer bulk modulus or a finer mesh where it sits may help";
+}
+
+void DiskBlock::beginMatrix(const SimTK::State& trial, double h, bool anticipate_contacts) {
+  const disk::DiskEvaluation& evaluation = disks_.getEvaluation(trial);
+  const int nu = trial.getNU();
+  for (int d = 0; d < numDisks(); ++d) {
+    const disk::DiskBody& body = disks_.getDiskSet().getDisks()[d];
+    const fem::FemModel& fem = *body.fem;
+    const Clock::time_point start = Clock::now();
+    fem::calcFemState(fem, disks_.getNodePositions(trial, d), fem::AssemblyOutput::kForceAndStiffness,
+                      &fem_data_[d]);
+    stiffness_[d] = fem_data_[d].stiffness;
+    fem::SparseMatrix& A = matrix_[d];
+    const double* K = fem_data_[d].stiffness.valuePtr();
+    double* a = A.valuePtr();
+    const double k_scale = h * h + h * body.rayleigh_stiffness_s;
+    for (Eigen::Index i = 0; i < A.nonZeros(); ++i) a[i] = k_scale * K[i];
+    const Eigen::VectorXd& mass = fem.getLumpedMass();
+    for (int k = 0; k < fem.numDofs(); ++k) a[diagonal_[d][k]] += (1 + h * body.rayleigh_mass_per_s) * mass[k / 3];
+    times_.assembly_s += secondsSince(start);
+    addContactBlocks(d, trial, evaluation, h, anticipate_contacts);
+    addLigamentBlocks(d, evaluation, h);
+    base_force_[d] = evaluation.node_force_N[d];
+    border_B_[d].setZero(fem.numDofs(), nu);
+    border_E_[d].setZero(nu, fem.numDofs());
+  }
+  // E: the rigid residual's response to the node velocities, through the disk's spatial force on
+  // each rigid body (the skull is Ground and has none).
+  const disk::DiskSet& set = disks_.getDiskSet();
+  for (size_t c = 0; c < set.getContacts().size(); ++c) {
+    const disk::DiskContactPair& pair = set.getContacts()[c];
+    const fem::EfContactData& data = evaluation.contacts[c];
+    const disk::DiskBody& body = set.getDisks()[pair.disk];
+    const Eigen::VectorXd& x = disks_.getNodePositions(trial, pair.disk);
+    const Eigen::Vector3d origin = disks_.getBodyPose(trial, pair.body).translation;
+    const int n_dofs = body.fem->numDofs();
+    Eigen::MatrixXd wrench(6, n_dofs);  // (moment; force) per node dof: ∂W/∂v + h ∂W/∂x
+    wrench.setZero();
+    bool any = false;
+    for (size_t k = 0; k < body.surface_to_node.size(); ++k) {
+      if (!data.in_contact[k]) continue;
+      any = true;
+      const int node = body.surface_to_node[k];
+      const Eigen::Vector3d x_i = x.segment<3>(3 * node);
+      const Eigen::Matrix<double, 6, 3> dW_dx = data.calcBodyWrenchNodeJacobian(static_cast<int>(k), origin, x_i);
+      const Eigen::Map<const Eigen::Matrix3d> damping(&data.node_damping[9 * k]);
+      wrench.block<3, 3>(0, 3 * node) = -skew(x_i - origin) * damping + h * dW_dx.bottomRows<3>();
+      wrench.block<3, 3>(3, 3 * node) = -damping + h * dW_dx.topRows<3>();
+    }
+    if (any) addBodyCoupling(trial, pair.body, pair.disk, wrench, h);
+  }
+  for (size_t l = 0; l < set.getLigaments().size(); ++l) {
+    const disk::DiskLigamentPair& pair = set.getLigaments()[l];
+    if (pair.ligament.anchor_frame == fem::LigamentAnchorFrame::kWorld) continue;
+    const fem::NodeLigamentData& data = evaluation.ligaments[l];
+    const int n_dofs = set.getDisks()[pair.disk].fem->numDofs();
+    Eigen::MatrixXd wrench = Eigen::MatrixXd::Zero(6, n_dofs);
+    const std::vector<int>& nodes = pair.ligament.attachment.getNodes();
+    for (size_t j = 0; j < nodes.size(); ++j) {
+      wrench.block<6, 3>(0, 3 * nodes[j]) =
+          data.body_node_damping.block<6, 3>(0, 3 * j) + h * data.body_node_jacobian.block<6, 3>(0, 3 * j);
+    }
+    addBodyCoupling(trial, pair.body, pair.disk, wrench, h);
+  }
+}
+
+void DiskBlock::addContactBlocks(int disk, const SimTK::State& trial, const disk::DiskEvaluation& evaluation,
+                                 double h, bool anticipate) {
+  const disk::DiskSet& set = disks_.getDiskSet();
+  const disk::DiskBody& body = set.getDisks()[disk];
+  fem::SparseMatrix& A = matrix_[disk];
+  const auto addBlock = [&](int node, const Eigen::Matrix3d& block) {
+    for (int col = 0; col < 3; ++col) {
+      for (int row = 0; row <= col; ++row) A.coeffRef(3 * node + row, 3 * node + col) += block(row, col);
+    }
+  };
+  for (size_t c = 0; c < set.getContacts().size(); ++c) {
+    const disk::DiskContactPair& pair = set.getContacts()[c];
+    if (pair.disk != disk) continue;
+    const fem::EfContactData& data = evaluation.contacts[c];
+    const Eigen::Matrix3d R_GB = disks_.getBodyPose(trial, pair.body).rotation;
+    const double anticipation_m = kAnticipatedContactFraction * pair.law.getThickness();
+    const double slope_at_contact = pair.law.getFoundationModulus() / pair.law.getThickness();
+    for (size_t k = 0; k < body.surface_to_node.size(); ++k) {
+      const int node = body.surface_to_node[k];
+      if (data.in_contact[k]) {
+        const Eigen::Map<const Eigen::Matrix3d> stiffness(&data.node_stiffness[9 * k]);
+        const Eigen::Map<const Eigen::Matrix3d> damping(&data.node_damping[9 * k]);
+        const Eigen::Matrix3d block = -h * h * stiffness - h * damping;
+        addBlock(node, 0.5 * (block + block.transpose()));
+      } else if (anticipate && data.triangle[k] >= 0 && data.penetration_m[k] > -anticipation_m) {
+        // A node about to touch gets the law's stiffness at first contact in the matrix (not in
+        // the residual): Newton from outside the contact then cannot drive it deep in one update.
+        const Eigen::Vector3d n = R_GB * pair.layer->getTriangleNormals().col(data.triangle[k]);
+        addBlock(node, h * h * slope_at_contact * body.surface.tributary_area_m2[k] * n * n.transpose());
+      }
+    }
+  }
+}
+
+void DiskBlock::addLigamentBlocks(int disk, const disk::DiskEvaluation& evaluation, double h) {
+  const disk::DiskSet& set = disks_.getDiskSet();
+  fem::SparseMatrix& A = matrix_[disk];
+  for (size_t l = 0; l < set.getLigaments().size(); ++l) {
+    const disk::DiskLigamentPair& pair = set.getLigaments()[l];
+    if (pair.disk != disk) continue;
+    const fem::NodeLigamentData& data = evaluation.ligaments[l];
+    const Eigen::MatrixXd block = -h * h * data.node_node_jacobian - h * data.node_node_damping;
+    const std::vector<int>& nodes = pair.ligament.attachment.getNodes();
+    for (size_t a = 0; a < nodes.size(); ++a) {
+      for (size_t b = 0; b < nodes.size(); ++b) {
+        for (int i = 0; i < 3; ++i) {
+          for (int j = 0; j < 3; ++j) {
+            const int row = 3 * nodes[a] + i, col = 3 * nodes[b] + j;
+            if (row <= col) A.coeffRef(row, col) += block(3 * a + i, 3 * b + j);
+          }
+        }
+      }
+    }
+  }
+}
+
+void DiskBlock::addBodyCoupling(const SimTK::State& trial, int body, int disk, const Eigen::MatrixXd& wrench_jacobian,
+                                double h) {
+  const SimTK::MobilizedBody& mobod = disks_.getMobilizedBody(body);
+  if (mobod.isGround()) return;
+  const SimTK::SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
+  const int nu = trial.getNU();
+  // G = M_r⁻¹ J_bᵀ: the rigid accelerations per unit spatial force (moment; force) at the origin.
+  Eigen::MatrixXd G(nu, 6);
+  SimTK::Vector generalized(nu), acceleration(nu);
+  for (int k = 0; k < 6; ++k) {
+    SimTK::SpatialVec unit(SimTK::Vec3(0), SimTK::Vec3(0));
+    unit[k / 3][k % 3] = 1;
+    matter.multiplyByFrameJacobianTranspose(trial, mobod.getMobilizedBodyIndex(), SimTK::Vec3(0), unit,
+                                            generalized);
+    matter.multiplyByMInv(trial, generalized, acceleration);
+    for (int i = 0; i < nu; ++i) G(i, k) = acceleration[i];
+  }
+  border_E_[disk].noalias() -= h * G * wrench_jacobian;
+}
+
+void DiskBlock::setBorderColumn(const SimTK::State& perturbed, int j, double du, double h) {
+  const disk::DiskEvaluation& evaluation = disks_.getEvaluation(perturbed);
+  for (int d = 0; d < numDisks(); ++d) {
+    border_B_[d].col(j) = -h * (evaluation.node_force_N[d] - base_force_[d]) / du;
+  }
+}
+
+bool DiskBlock::endMatrix(const Eigen::MatrixXd& C) {
+  const Clock::time_point start = Clock::now();
+  for (int d = 0; d < numDisks(); ++d) {
+    ++factorizations_;
+    if (!solver_.factorize(matrix_[d], d)) {
+      times_.factorization_s += secondsSince(start);
+      return false;
+    }
+  }
+  bool ok = true;
+  try {
+    solver_.setBorders(border_B_, border_E_, C);
+  } catch (const std::runtime_error&) {
+    ok = false;
+  }
+  times_.factorization_s += secondsSince(start);
+  return ok;
+}
+
+void DiskBlock::solve(const std::vector<Eigen::VectorXd>& r_v, const Eigen::VectorXd& r_u,
+                      std::vector<Eigen::VectorXd>* dv, Eigen::VectorXd* du) {
+  const Clock::time_point start = Clock::now();
+  std::vector<Eigen::VectorXd> f(r_v.size());
+  for (size_t d = 0; d < r_v.size(); ++d) f[d] = -r_v[d];
+  solver_.solve(f, -r_u, dv, du);
+  times_.solve_s += secondsSince(start);
+}
+
+}  // namespace jawsim::plugin::integrate::internal

@@ -1,0 +1,101 @@
+// The coupled rigid–FEM step on a disk between two elastic-foundation plates: static equilibrium
+// under the mandible's weight (the load equals the summed contact force, on both faces), and a
+// free-floating disk that conserves its linear momentum exactly.
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "../../support/disk_test_models.h"
+#include "jawsim/plugin/integrate/backward_euler_stepper.h"
+#include "jawsim/plugin/muscle/excitation_source.h"
+#include "jawsim/plugin/system/jaw_system.h"
+
+namespace {
+
+using jawsim::plugin::integrate::BackwardEulerSettings;
+using jawsim::plugin::integrate::BackwardEulerStepper;
+using jawsim::plugin::system::JawSystem;
+
+std::shared_ptr<const jawsim::plugin::muscle::ExcitationSource> noExcitation() {
+  return std::make_shared<jawsim::plugin::muscle::ConstantExcitation>(std::vector<double>{});
+}
+
+TEST(DiskBetweenPlates, TheMandiblesWeightIsCarriedEquallyThroughBothFaces) {
+  auto model = std::make_shared<const jawsim::plugin::model::JawModel>(jaw_test::makeDiskBetweenPlates());
+  JawSystem jaw(model, noExcitation());
+  const jawsim::plugin::disk::DiskForces& disks = *jaw.getDiskForces();
+  BackwardEulerSettings settings;
+  BackwardEulerStepper stepper(jaw.getSystem(), settings, &disks);
+  stepper.initialize(jaw.makeInitialState());
+  stepper.stepTo(0.3);
+  const SimTK::State& state = stepper.getState();
+  EXPECT_EQ(stepper.getStats().step_cuts, 0);
+  const jawsim::plugin::disk::DiskEvaluation& evaluation = disks.getEvaluation(state);
+  const double g = 9.81;
+  const double load = model->bodies[1].mass_kg * g;
+  const double disk_weight = model->disks[0].mass_kg * g;
+  // The disk pushes the mandible up by its weight, and the skull down by the weight and its own.
+  const SimTK::Vec3 on_skull = evaluation.contact_body_force_G[0][1];
+  const SimTK::Vec3 on_mandible = evaluation.contact_body_force_G[1][1];
+  EXPECT_NEAR(on_mandible[2], load, 1e-4 * load);
+  // The side ligaments tilt as the disk is squeezed and take a little of the vertical load.
+  double ligaments_up = 0;
+  for (const auto& ligament : evaluation.ligaments) ligaments_up += ligament.point_force.z();
+  EXPECT_NEAR(-on_skull[2] + ligaments_up, load + disk_weight, 1e-4 * load);
+  EXPECT_NEAR(evaluation.contacts[0].total_normal_force_n + ligaments_up, load + disk_weight, 1e-4 * load);
+  EXPECT_NEAR(evaluation.contacts[1].total_normal_force_n, load, 1e-4 * load);
+  // At rest: the mandible and the nodes have stopped (to the damping's slow creep).
+  EXPECT_LT(state.getU().normRMS(), 1e-4);
+  EXPECT_LT(disks.getNodeVelocities(state, 0).lpNorm<Eigen::Infinity>(), 1e-4);
+  // Both faces are in contact, and penetration stays well inside the layer.
+  EXPECT_GT(evaluation.contacts[0].num_contacts, 10);
+  EXPECT_GT(evaluation.contacts[1].num_contacts, 10);
+  EXPECT_LT(evaluation.contacts[0].max_penetration_m, 0.5 * model->cartilages[0].law.thickness_m);
+}
+
+TEST(DiskBetweenPlates, AFreeFloatingDiskConservesItsLinearMomentum) {
+  jaw_test::DiskBetweenPlatesOptions options;
+  options.gap_m = 5e-3;             // the mandible's plate far above: no contact
+  options.rayleigh_mass_per_s = 0;  // mass-proportional damping would brake the disk
+  options.side_ligaments = false;   // anchored in the world
+  jawsim::plugin::model::JawModel free_model = jaw_test::makeDiskBetweenPlates(options);
+  free_model.disk_contacts.clear();
+  auto model = std::make_shared<const jawsim::plugin::model::JawModel>(free_model);
+  jawsim::plugin::system::SystemOptions no_gravity;
+  no_gravity.gravity = false;
+  JawSystem jaw(model, noExcitation(), no_gravity);
+  const jawsim::plugin::disk::DiskForces& disks = *jaw.getDiskForces();
+  SimTK::State state = jaw.makeInitialState();
+  // A translating, spinning and squeezing initial velocity field.
+  const Eigen::VectorXd x0 = disks.getNodePositions(state, 0);
+  Eigen::VectorXd v(x0.size());
+  const Eigen::Vector3d velocity(0.01, -0.02, 0.005), spin(0.3, -0.1, 0.2);
+  for (int n = 0; n < x0.size() / 3; ++n) {
+    const Eigen::Vector3d x = x0.segment<3>(3 * n);
+    v.segment<3>(3 * n) = velocity + spin.cross(x) + Eigen::Vector3d(0, 0, -0.5 * x.z());
+  }
+  disks.setNodeVelocities(state, 0, v);
+  const Eigen::VectorXd& mass = disks.getDiskSet().getDisks()[0].fem->getLumpedMass();
+  const auto momentum = [&](const Eigen::VectorXd& velocities) {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int n = 0; n < mass.size(); ++n) p += mass[n] * velocities.segment<3>(3 * n);
+    return p;
+  };
+  const Eigen::Vector3d p0 = momentum(v);
+  BackwardEulerStepper stepper(jaw.getSystem(), BackwardEulerSettings{}, &disks);
+  stepper.initialize(state);
+  stepper.stepTo(0.05);
+  const Eigen::VectorXd& v_end = disks.getNodeVelocities(stepper.getState(), 0);
+  EXPECT_LT((momentum(v_end) - p0).norm(), 1e-9 * p0.norm());
+  // The disk moved as a whole: its centre of mass travelled p/m · t.
+  const Eigen::VectorXd& x_end = disks.getNodePositions(stepper.getState(), 0);
+  Eigen::Vector3d c0 = Eigen::Vector3d::Zero(), c1 = Eigen::Vector3d::Zero();
+  for (int n = 0; n < mass.size(); ++n) {
+    c0 += mass[n] * x0.segment<3>(3 * n);
+    c1 += mass[n] * x_end.segment<3>(3 * n);
+  }
+  EXPECT_LT(((c1 - c0) - p0 * 0.05).norm() / mass.sum(), 1e-9);
+}
+
+}  // namespace
