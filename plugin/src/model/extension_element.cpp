@@ -187,4 +187,19 @@ std::optional<ExtensionElement> ExtensionElement::optionalChild(const char* chil
   return found.front();
 }
 
+std::filesystem::path resolveModelFile(const ExtensionElement& e, const char* attribute,
+                                       const std::filesystem::path& urdf) {
+  const std::string filename = e.getString(attribute);
+  std::filesystem::path path(filename);
+  if (path.is_relative()) path = urdf.parent_path() / path;
+  path = path.lexically_normal();
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error)) {
+    e.failAttribute(attribute, "names the file '" + filename + "', which is not found (looked for " +
+                                   path.string() + ")",
+                    "put the file there or correct the file name (relative to the URDF file's folder)");
+  }
+  return std::filesystem::absolute(path, error);
+}
+
 }  // namespace jawsim::plugin::model::internal

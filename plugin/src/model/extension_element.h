@@ -5,6 +5,7 @@
 ///
 /// Messages name "file:line <element name='x'>" so that a user finds the element at once.
 
+#include <filesystem>
 #include <initializer_list>
 #include <optional>
 #include <string>
@@ -87,5 +88,11 @@ class ExtensionElement {
   const tinyxml2::XMLElement* element_;
   const ExtensionContext* context_;
 };
+
+/// The file named by `attribute` of `e` (relative paths are relative to the folder of the model
+/// file `urdf`), made absolute and normalised. InputError naming the element, the attribute and
+/// the path looked for when it is not a regular file.
+std::filesystem::path resolveModelFile(const ExtensionElement& e, const char* attribute,
+                                       const std::filesystem::path& urdf);
 
 }  // namespace jawsim::plugin::model::internal

@@ -9,6 +9,7 @@
 
 #include <Eigen/Geometry>
 
+#include "disk_elements.h"
 #include "extension_element.h"
 #include "format_number.h"
 #include "jawsim/fem_disk/core/error.h"
@@ -30,7 +31,8 @@ class ExtensionReader {
 
   void read(const ExtensionElement& jawsim) {
     jawsim.checkChildren({"gravity", "body_damping", "marker", "interincisal", "condyle_markers", "muscle",
-                          "muscle_group", "ligament", "tmj_contact", "bite_plane", "tooth_contact"});
+                          "muscle_group", "ligament", "tmj_contact", "bite_plane", "tooth_contact", "disk", "cartilage",
+                          "disk_contact", "disk_ligament"});
     // Markers first: <interincisal> and <condyle_markers> refer to them wherever they are.
     for (const ExtensionElement& e : jawsim.children("marker")) readMarker(e);
     for (const ExtensionElement& e : jawsim.children("muscle")) readMuscle(e);
@@ -41,6 +43,7 @@ class ExtensionReader {
     for (const ExtensionElement& e : jawsim.children("bite_plane")) readBitePlane(e);
     for (const ExtensionElement& e : jawsim.children("tooth_contact")) readToothContact(e);
     for (const ExtensionElement& e : jawsim.children("body_damping")) readBodyDamping(e);
+    readDiskElements(jawsim, urdf_, &model_);
     if (const auto gravity = jawsim.optionalChild("gravity")) {
       gravity->checkAttributes({"acceleration_m_per_s2"});
       gravity->checkChildren({});
@@ -314,17 +317,7 @@ class ExtensionReader {
   }
 
   std::filesystem::path resolveMesh(const ExtensionElement& e, const char* attribute) const {
-    const std::string filename = e.getString(attribute);
-    std::filesystem::path path(filename);
-    if (path.is_relative()) path = urdf_.parent_path() / path;
-    path = path.lexically_normal();
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error)) {
-      e.failAttribute(attribute, "names the mesh file '" + filename + "', which is not found (looked for " +
-                                     path.string() + ")",
-                      "put the mesh there or correct the file name (relative to the URDF file's folder)");
-    }
-    return std::filesystem::absolute(path, error);
+    return resolveModelFile(e, attribute, urdf_);
   }
 
   void readTmjContact(const ExtensionElement& e) {

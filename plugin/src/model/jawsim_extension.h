@@ -17,7 +17,7 @@ namespace jawsim::plugin::model::internal {
 /// are already read: markers, muscles (resolving optimal_length="initial"), muscle groups
 /// (nested groups expanded), ligaments (rest_length="initial" + slack), TMJ contacts (with
 /// their articular surface meshes, relative to `urdf` and scaled by length_unit), bite planes,
-/// gravity and body damping. Every check of docs/model-format.md ("Checks") is made here;
+/// gravity, body damping and the FEM-disk elements (disk_elements.h). Every check of docs/model-format.md ("Checks") is made here;
 /// unknown elements and attributes are warnings in `report`, or errors when options.strict.
 void readJawsimExtension(const tinyxml2::XMLDocument& document, const std::filesystem::path& urdf,
                          const LoadOptions& options, LoadReport* report, JawModel* model);

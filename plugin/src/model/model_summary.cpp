@@ -6,6 +6,10 @@
 #include <Eigen/Eigenvalues>
 
 #include "format_number.h"
+#include "jawsim/fem_disk/contact/ef_contact.h"
+#include "jawsim/fem_disk/contact/elastic_foundation_law.h"
+#include "jawsim/fem_disk/mesh/mesh_checks.h"
+#include "jawsim/fem_disk/mesh/surface_extraction.h"
 
 namespace jawsim::plugin::model {
 namespace {
@@ -159,6 +163,85 @@ std::string formatModelSummary(const JawModel& model) {
       table.add({t.name, bodyName(model, t.tooth.body), formatNumber(t.radius_m), bodyName(model, t.surface_body),
                  std::to_string(t.surface_B_m.numTriangles()), formatNumber(t.law.stiffness), formatNumber(t.law.exponent),
                  formatNumber(t.law.dissipation_s_per_m)});
+    }
+    table.print(out);
+  }
+
+  out << "\ndisks: " << model.disks.size() << "\n";
+  if (!model.disks.empty()) {
+    TextTable table({"name", "side", "nodes", "tets", "surface nodes", "volume [m^3]", "mass [kg]",
+                     "C1, C2, kappa [Pa]", "volumetric", "Rayleigh alpha [1/s], beta [s]"});
+    for (const Disk& d : model.disks) {
+      const fem::ExtractedSurface surface = fem::extractSurface(d.rest_mesh_G_m);
+      table.add({d.name, d.side, std::to_string(d.rest_mesh_G_m.numNodes()), std::to_string(d.rest_mesh_G_m.numTets()),
+                 std::to_string(surface.surface.numVertices()), formatNumber(fem::calcTetMeshVolume(d.rest_mesh_G_m)),
+                 formatNumber(d.mass_kg),
+                 formatNumber(d.material.c1_pa) + ", " + formatNumber(d.material.c2_pa) + ", " +
+                     formatNumber(d.material.bulk_modulus_pa),
+                 d.material.nodal_volumetric ? "nodal" : "element",
+                 formatNumber(d.rayleigh_mass_per_s) + ", " + formatNumber(d.rayleigh_stiffness_s)});
+    }
+    table.print(out);
+  }
+
+  out << "\ncartilages: " << model.cartilages.size() << "\n";
+  if (!model.cartilages.empty()) {
+    TextTable table({"name", "body", "kind", "triangles", "articular triangles", "articular area [m^2]",
+                     "h [m]", "measured thickness [m]", "E [Pa]", "nu", "damping [N s/m]"});
+    for (const Cartilage& c : model.cartilages) {
+      const bool built = c.layer != nullptr;
+      table.add({c.name, bodyName(model, c.body), c.closed_shell ? "shell" : "articular",
+                 std::to_string(c.surface_B_m.numTriangles()),
+                 built ? std::to_string(c.layer->getArticularSurface().numTriangles()) : "-",
+                 built ? formatNumber(c.layer->getArticularArea()) : "-", formatNumber(c.law.thickness_m),
+                 built ? formatNumber(c.layer->getMeasuredThickness()) : "-", formatNumber(c.law.youngs_modulus_pa),
+                 formatNumber(c.law.poissons_ratio), formatNumber(c.law.damping_n_s_per_m)});
+    }
+    table.print(out);
+  }
+
+  out << "\ndisk contacts: " << model.disk_contacts.size() << "\n";
+  if (!model.disk_contacts.empty()) {
+    TextTable table({"name", "disk", "cartilage", "area", "initial max penetration [m]", "penetrating nodes"});
+    for (const DiskContact& k : model.disk_contacts) {
+      const Disk& disk = model.disks[k.disk];
+      const Cartilage& c = model.cartilages[k.cartilage];
+      std::string depth = "-", count = "-";
+      if (c.layer != nullptr) {
+        // The loader's initial-state check, repeated: the deepest surface node and how many penetrate.
+        const fem::ExtractedSurface surface = fem::extractSurface(disk.rest_mesh_G_m);
+        const fem::ElasticFoundationLaw law(c.law, c.name);
+        fem::RigidPose pose;
+        calcInitialBodyPose(model, c.body, &pose.rotation, &pose.translation);
+        const Eigen::Matrix3Xd& x = surface.surface.vertices;
+        const Eigen::VectorXd flat = Eigen::Map<const Eigen::VectorXd>(x.data(), x.size());
+        fem::EfContactOptions options;
+        options.compute_jacobians = false;
+        options.warm_start = false;
+        fem::EfContactData data;
+        fem::calcEfContact(*c.layer, law, fem::makeEfNodeSurface(surface.surface, disk.name), pose, flat,
+                           Eigen::VectorXd(), fem::RigidTwist(), options, &data);
+        const double deepest = fem::requireNoDeepPenetration(*c.layer, law, pose, flat, k.name);
+        depth = formatNumber(std::max(deepest, 0.0));
+        int penetrating = 0;
+        for (unsigned char in : data.in_contact) penetrating += in != 0;
+        count = std::to_string(penetrating);
+      }
+      table.add({k.name, disk.name, c.name, k.area_mode == fem::EfAreaMode::kTributary ? "tributary" : "shared", depth,
+                 count});
+    }
+    table.print(out);
+  }
+
+  out << "\ndisk ligaments: " << model.disk_ligaments.size() << "\n";
+  if (!model.disk_ligaments.empty()) {
+    TextTable table({"name", "disk", "nodes", "weights", "anchor body", "rest length [m]", "stiffness [N/m]",
+                     "damping [N s/m]", "wrap cylinder"});
+    for (const DiskLigament& l : model.disk_ligaments) {
+      table.add({l.name, model.disks[l.disk].name, std::to_string(l.nodes.size()), l.weights.empty() ? "uniform" : "given",
+                 bodyName(model, l.anchor.body), formatNumber(l.rest_length_m), formatNumber(l.stiffness_N_per_m),
+                 formatNumber(l.damping_Ns_per_m),
+                 l.has_wrap_cylinder ? "r = " + formatNumber(l.wrap_cylinder.radius_m) + " m" : "-"});
     }
     table.print(out);
   }

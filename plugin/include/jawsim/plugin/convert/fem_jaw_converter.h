@@ -36,18 +36,29 @@ struct FemJawConversionOptions {
   double tmj_stiffness_Pa_per_m = 2e10;
   double tmj_exponent = 1.0;
   double tmj_dissipation_s_per_m = 2.0;
+  /// The disk model's cartilage layers: h of the elastic-foundation law [mm] (Sagl et al. 2019:
+  /// 0.4 mm; the lineage's code uses 0.45 mm, model.yaml contact.elastic_foundation.thickness).
+  double cartilage_thickness_mm = 0.4;
+  /// The disk contacts' area mode (`<disk_contact area>`): "tributary" (each node's own area: the
+  /// exact Jacobian) or "shared" (the paper's and ArtiSynth's AJL_CONTOUR penetration-region area).
+  std::string disk_contact_area = "tributary";
 };
 
 /// What a conversion produced (for the command line's summary and for tests).
 struct FemJawConversionReport {
-  std::filesystem::path urdf_path;            ///< out_dir/fem_jaw.urdf
+  std::filesystem::path urdf_path;            ///< out_dir/fem_jaw.urdf (the disk model)
+  std::filesystem::path rigid_urdf_path;      ///< out_dir/fem_jaw_rigid.urdf (the rigid-TMJ model)
   std::vector<std::filesystem::path> mesh_paths;  ///< every mesh written (under out_dir/meshes)
   int num_muscles = 0;
   int num_muscle_groups = 0;
   int num_markers = 0;
   int num_ligaments = 0;
   int num_bite_planes = 0;
-  int num_tmj_contacts = 0;
+  int num_tmj_contacts = 0;                   ///< in the rigid-TMJ model only
+  int num_disks = 0;                          ///< in the disk model only, as the four below
+  int num_cartilages = 0;
+  int num_disk_contacts = 0;
+  int num_disk_ligaments = 0;
   MandibleInertiaEstimate mandible;           ///< world frame, kg, mm, kg·mm²
   Eigen::Vector3d p_mandible_com_m = Eigen::Vector3d::Zero();  ///< COM in the mandible frame [m]
   double condyle_radius_left_mm = 0;          ///< centre to articular surface at the initial pose
@@ -59,16 +70,23 @@ struct FemJawConversionReport {
 /// amira rotation (mm). Throws InputError naming a missing or malformed file.
 MandibleGeometry readFemJawMandibleGeometry(const std::filesystem::path& data_dir);
 
-/// Reads `data_dir/model.yaml` and the data set's meshes and writes `out_dir/fem_jaw.urdf` and
-/// `out_dir/meshes/*.obj` (in mm, already in the frame of the body that carries them). Every
-/// input is read and checked before anything is written; every output file is first written
-/// completely under a temporary name, and the URDF is renamed into place last, so a failure
-/// never leaves a partial model: `fem_jaw.urdf` is either absent, the previous one, or the new
-/// complete one. `out_dir` (and `meshes/`) are created if absent.
+/// Reads `data_dir/model.yaml` and the data set's meshes and writes two models beside each other:
+///  - `out_dir/fem_jaw.urdf`, the paper's model: FEM disks (meshed from the disk OBJs by TetGen at
+///    load time), four elastic-foundation cartilage shells, four disk contacts and eight disk
+///    ligaments; no rigid TMJ;
+///  - `out_dir/fem_jaw_rigid.urdf`, the same jaw with the rigid TMJ (condyle spheres against the
+///    fossae) and no disks;
+/// and `out_dir/meshes/*.obj` (in mm, already in the frame of the body that carries them; the
+/// disks in the world frame, vertex order kept). Every input is read and checked before anything
+/// is written; every output file is first written completely under a temporary name, and the
+/// URDFs are renamed into place last, so a failure never leaves a partial model: each URDF is
+/// either absent, the previous one, or the new complete one. `out_dir` (and `meshes/`) are
+/// created if absent.
 /// @throws InputError naming the file (and line, key) for a missing or malformed input: a
 ///         missing data file, a model.yaml key of the wrong type, inconsistent frames (the hyoid or
 ///         cartilage centroids of the rotated meshes not matching model.yaml, a bite plane not on its
-///         tooth point), a cartilage shell whose articular face cannot be found; or naming the
+///         tooth point, a disk ligament's weighted attachment point off model.yaml's particle_world
+///         by more than 1e-3 mm), a cartilage shell whose articular face cannot be found; or naming the
 ///         output file when it cannot be written.
 FemJawConversionReport convertFemJaw(const std::filesystem::path& data_dir, const std::filesystem::path& out_dir,
                                      const FemJawConversionOptions& options = {});
