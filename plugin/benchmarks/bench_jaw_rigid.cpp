@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 using jawsim::plugin::scenario::IntegratorType;
 
-const fs::path kModel = fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw.urdf";
+const fs::path kModel = fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw_rigid.urdf";
 
 void runOpening(benchmark::State& state, IntegratorType integrator) {
   if (!fs::exists(kModel)) {

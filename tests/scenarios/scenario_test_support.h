@@ -1,6 +1,7 @@
 #pragma once
 // End-to-end runs of the starter scenarios on the anatomical model that the build converts
-// from ../shared/anatomy (the fem_jaw_model target). Without that data they skip.
+// from ../shared/anatomy (the fem_jaw_model target), in its rigid-TMJ variant fem_jaw_rigid.urdf
+// (fem_jaw.urdf has the FEM disks). Without that data they skip.
 
 #include <filesystem>
 #include <string>
@@ -16,7 +17,7 @@ namespace scenario_test {
 namespace fs = std::filesystem;
 
 inline fs::path convertedModel() {
-  return fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw.urdf";
+  return fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw_rigid.urdf";
 }
 
 inline fs::path scenarioFile(const std::string& name) {

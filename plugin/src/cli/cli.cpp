@@ -93,7 +93,8 @@ const char* kConvertUsage =
     "Converts a data set into a jawsim jaw model (URDF with the <jawsim> extension and its\n"
     "meshes). Data sets:\n"
     "  fem-jaw   the ArtiSynth FEM jaw of Sagl et al. (2019), anatomy/fem_jaw: writes\n"
-    "            DIR/fem_jaw.urdf and DIR/meshes/*.obj (docs/fem-jaw-conversion.md)\n"
+    "            DIR/fem_jaw.urdf (FEM disks), DIR/fem_jaw_rigid.urdf (rigid TMJ) and\n"
+    "            DIR/meshes/*.obj (docs/fem-jaw-conversion.md)\n"
     "\n"
     "  --data DIR  the data set folder, holding model.yaml (default: the build's\n"
     "              JAWSIM_SHARED_DIR/anatomy/fem_jaw, see 'jawsim convert --help')\n"
@@ -343,10 +344,14 @@ int runConvert(const std::vector<std::string>& args, std::ostream& out) {
   const std::filesystem::path out_dir = parsed.option("--out").value_or("fem_jaw");
   const convert::FemJawConversionReport report = convert::convertFemJaw(data, out_dir);
   const Eigen::Vector3d moments = fem::calcPrincipalMoments(report.mandible.total.inertia_about_com);
-  out << "wrote " << report.urdf_path.string() << " and " << report.mesh_paths.size() << " meshes\n"
+  out << "wrote " << report.urdf_path.string() << ", " << report.rigid_urdf_path.string() << " and "
+      << report.mesh_paths.size() << " meshes\n"
       << "muscles: " << report.num_muscles << ", groups: " << report.num_muscle_groups
       << ", markers: " << report.num_markers << ", ligaments: " << report.num_ligaments
-      << ", TMJ contacts: " << report.num_tmj_contacts << ", bite planes: " << report.num_bite_planes << "\n"
+      << ", bite planes: " << report.num_bite_planes << "\n"
+      << "disk model: disks: " << report.num_disks << ", cartilage layers: " << report.num_cartilages
+      << ", disk contacts: " << report.num_disk_contacts << ", disk ligaments: " << report.num_disk_ligaments
+      << "; rigid-TMJ model: TMJ contacts: " << report.num_tmj_contacts << "\n"
       << "mandible (estimate): mass " << fixed(report.mandible.total.mass, 6) << " kg, centre of mass ("
       << fixed(report.p_mandible_com_m.x() * 1e3, 5) << ", " << fixed(report.p_mandible_com_m.y() * 1e3, 5) << ", "
       << fixed(report.p_mandible_com_m.z() * 1e3, 5) << ") mm in the mandible frame, principal moments "

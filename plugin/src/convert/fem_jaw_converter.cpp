@@ -442,8 +442,139 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
     ++report.num_tmj_contacts;
   }
 
-  // --- display meshes, in their bodies' frames ------------------------------------------------
   const std::string from = " (amir-abdi/artisynth-rl, MIT), mm, ";
+  const std::string& from_data = from;
+  // --- the disk model: FEM disks, cartilage layers, disk contacts and disk ligaments -----------
+  // (the rigid TMJ above goes only into fem_jaw_rigid.urdf; docs/fem-jaw-conversion.md)
+  const YamlNode& fem_disks = yaml.at("fem_disks");
+  const YamlNode& mooney_rivlin = fem_disks.at("material_alternative");
+  // The lineage's particle damping: D = αM (1/s). Its stiffness damping β = 10 s is left out: it
+  // would make the disk creep with a 10 s time constant (docs/fem-jaw-conversion.md).
+  const double rayleigh_alpha = fem_disks.at("damping").at("particle_damping").asDouble();
+  std::ostringstream disks_xml;
+  std::map<std::string, fem::TriMesh> disk_world_mm;  // data name (disc_left) → world mesh [mm]
+  std::map<std::string, std::string> disk_name_of;    // data name → model name (disk_left)
+  for (const YamlNode& disk : fem_disks.at("disks").getItems()) {
+    const std::string data_name = disk.at("name").asString();
+    std::string side;
+    if (data_name == "disc_left") side = "left";
+    if (data_name == "disc_right") side = "right";
+    if (side.empty()) {
+      throw InputError(disk.at("name").where(), "disk '" + data_name + "' is not one the conversion knows",
+                       "name the disks disc_left and disc_right");
+    }
+    const std::string file = disk.at("mesh").asString();
+    fem::TriMesh world = readWorldMesh(data_dir, file, R, no_shift);
+    if (world.numVertices() != disk.at("surface_vertices").asInt()) {
+      throw InputError(disk.at("surface_vertices").where(),
+                       file + " has " + std::to_string(world.numVertices()) + " vertices, model.yaml says " +
+                           std::to_string(disk.at("surface_vertices").asInt()),
+                       "model.yaml and the disk mesh must describe the same data");
+    }
+    const std::string name = "disk_" + side;
+    const std::string mesh_name = "meshes/" + file;
+    meshes.push_back({mesh_name, formatObj(world, file + from_data + "world (skull) frame; vertex order kept: FEM "
+                                                                    "node i = vertex i")});
+    disks_xml << "    <disk name=\"" << name << "\" side=\"" << side << "\" mass_kg=\"" << num(disk.at("mass_kg").asDouble())
+              << "\" rayleigh_mass_per_s=\"" << num(rayleigh_alpha) << "\" rayleigh_stiffness_s=\"0\" surface=\""
+              << mesh_name << "\">\n"
+              << "      <mooney_rivlin c1_pa=\"" << num(mooney_rivlin.at("C10_Pa").asDouble()) << "\" c2_pa=\""
+              << num(mooney_rivlin.at("C01_Pa").asDouble()) << "\" bulk_modulus_pa=\""
+              << num(mooney_rivlin.at("bulk_modulus_Pa").asDouble()) << "\"/>\n"
+              << "    </disk>\n";
+    disk_world_mm[data_name] = std::move(world);
+    disk_name_of[data_name] = name;
+    ++report.num_disks;
+  }
+  for (const char* required : {"disc_left", "disc_right"}) {
+    if (!disk_world_mm.count(required)) {
+      throw InputError(fem_disks.at("disks").where(), std::string("no disk '") + required + "'", "add it");
+    }
+  }
+  // Cartilage layers: the four shells, in their bodies' frames (written below as display meshes).
+  const YamlNode& ef = yaml.at("contact").at("elastic_foundation");
+  const std::string ef_law = "thickness=\"" + num(options.cartilage_thickness_mm) + "\" youngs_modulus_pa=\"" +
+                             num(ef.at("youngs_modulus_Pa").asDouble()) + "\" poissons_ratio=\"" +
+                             num(ef.at("poissons_ratio").asDouble()) + "\" damping_n_s_per_m=\"" +
+                             num(ef.at("damping").asDouble()) + "\"";  // kg/s = N·s/m
+  std::ostringstream cartilage_xml, disk_contacts_xml;
+  for (const SideMeshes& side : sides) {
+    for (const auto& [file, link] : {std::pair{side.file_mandible, std::string("mandible")}, {side.file_skull, std::string("skull")}}) {
+      const std::string cartilage = file.substr(0, file.size() - 4);  // cartilage_mandible_left
+      cartilage_xml << "    <cartilage name=\"" << cartilage << "\" body=\"" << link << "\" mesh=\"meshes/" << file
+                    << "\" kind=\"shell\" " << ef_law << "/>\n";
+      disk_contacts_xml << "    <disk_contact name=\"disk_" << side.side << "_" << link << "\" disk=\"disk_" << side.side
+                        << "\" cartilage=\"" << cartilage << "\" area=\"" << options.disk_contact_area << "\"/>\n";
+      ++report.num_cartilages;
+      ++report.num_disk_contacts;
+    }
+  }
+  // Disk ligaments: attachment nodes and weights as in the lineage, the bone markers in their
+  // bodies' frames, the anterior ones over their wrap cylinders (fixed to the mandible).
+  const YamlNode& ligament_data = yaml.at("ligaments");
+  const double disk_ligament_stiffness = ligament_data.at("material").at("elongation_stiffness").asDouble();  // N/m
+  const double disk_ligament_damping = ligament_data.at("material").at("damping").asDouble();  // kg/s = N·s/m
+  std::ostringstream disk_ligaments_xml;
+  for (const YamlNode& ligament : ligament_data.at("list").getItems()) {
+    const std::string name = ligament.at("name").asString();
+    const std::string data_disk = ligament.at("disk").asString();
+    const auto disk = disk_world_mm.find(data_disk);
+    if (disk == disk_world_mm.end()) {
+      throw InputError(ligament.at("disk").where(), "names the unknown disk '" + data_disk + "'",
+                       "name disc_left or disc_right");
+    }
+    const std::vector<double> indices = ligament.at("node_indices").asDoubles();
+    const std::vector<double> weights = ligament.at("node_weights").asDoubles();
+    if (indices.size() != weights.size() || indices.empty()) {
+      throw InputError(ligament.at("node_weights").where(), "node_indices and node_weights differ in length or are empty",
+                       "give one weight per node");
+    }
+    // The particle P = Σ w_i x_i from the mesh, checked against model.yaml's particle_world.
+    Vector3d particle = Vector3d::Zero();
+    double weight_sum = 0;
+    std::string nodes_text, weights_text;
+    for (std::size_t k = 0; k < indices.size(); ++k) {
+      const int node = static_cast<int>(indices[k]);
+      if (node != indices[k] || node < 0 || node >= disk->second.numVertices()) {
+        throw InputError(ligament.at("node_indices").where(),
+                         "node " + num(indices[k]) + " is not a vertex index of " + data_disk + " (" +
+                             std::to_string(disk->second.numVertices()) + " vertices)",
+                         "give 0-based vertex indices of the disk OBJ");
+      }
+      particle += weights[k] * disk->second.vertices.col(node);
+      weight_sum += weights[k];
+      nodes_text += (k ? " " : "") + std::to_string(node);
+      weights_text += (k ? " " : "") + num(weights[k]);
+    }
+    requireNear(particle / weight_sum, ligament.at("particle_world"), kFrameToleranceMm,
+                "ligament " + name + " attachment point (weighted disk vertices)");
+    const YamlNode& bone_marker = ligament.at("bone_marker");
+    const std::string link = Frames::linkOf(bone_marker.at("bone"));
+    const BodyPointMm anchor = frames.local(link, bone_marker.at("world").asVector3());
+    disk_ligaments_xml << "    <disk_ligament name=\"" << name << "\" disk=\"" << disk_name_of[data_disk]
+                       << "\" stiffness_N_per_m=\"" << num(disk_ligament_stiffness) << "\" damping_Ns_per_m=\""
+                       << num(disk_ligament_damping) << "\" slack=\"" << num(ligament.at("slack").asDouble()) << "\"";
+    const YamlNode* wrap_name = ligament.find("wrap_cylinder");
+    // The lineage's rest length is the straight initial length + slack, also for the wrapped
+    // ligaments (model.yaml ligaments.rest_length_rule).
+    if (wrap_name != nullptr) disk_ligaments_xml << " initial_length=\"straight\"";
+    disk_ligaments_xml << ">\n      <attachment nodes=\"" << nodes_text << "\" weights=\"" << weights_text << "\"/>\n"
+                       << "      <anchor body=\"" << anchor.body << "\" point=\"" << vec(anchor.p_B_mm) << "\"/>\n";
+    if (wrap_name != nullptr) {
+      const YamlNode& cylinder = ligament_data.at("wrap_cylinders").findItemWith("name", wrap_name->asString());
+      if (Frames::linkOf(cylinder.at("attached_to")) != link) {
+        throw InputError(cylinder.at("attached_to").where(), "the wrap cylinder is not on the anchor's body " + link,
+                         "a disk ligament wraps over a cylinder fixed to its anchor's body");
+      }
+      disk_ligaments_xml << "      <wrap_cylinder center=\"" << vec(frames.local(link, cylinder.at("center_world").asVector3()).p_B_mm)
+                         << "\" axis=\"" << vec(cylinder.at("axis_world").asVector3()) << "\" radius=\""
+                         << num(cylinder.at("radius").asDouble()) << "\"/>\n";
+    }
+    disk_ligaments_xml << "    </disk_ligament>\n";
+    ++report.num_disk_ligaments;
+  }
+
+  // --- display meshes, in their bodies' frames ------------------------------------------------
   meshes.push_back({"meshes/mandible_anterior_body.obj",
                     formatObj(translated(anterior_body, -jaw_origin),
                               "mandible_with_cartilage_teeth.obj" + from + "mandible frame")});
@@ -456,66 +587,80 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
 
   // --- the URDF -----------------------------------------------------------------------------
   const YamlNode& source_info = yaml.at("source");
-  std::ostringstream urdf;
-  urdf << "<?xml version=\"1.0\"?>\n"
-       << "<!--\n"
-       << commentSafe(
-              "  fem_jaw: a jaw model generated by `jawsim convert fem-jaw` from the data set anatomy/fem_jaw\n"
-              "  (model.yaml and meshes). Generated file: regenerate it rather than editing it.\n"
-              "  Source data: " +
-              source_info.at("repository").asString() + ", folder " + source_info.at("folder").asString() +
-              ", commit " + source_info.at("commit").asString() + ".\n  License of the data: " +
-              source_info.at("license").asString() +
-              "; the full text is the data set's LICENSE file.\n"
-              "  Model: B. Sagl, M. Schmid-Schwap, E. Piehslinger, M. Kundi, I. Stavness (2019), A Dynamic Jaw\n"
-              "  Model With a Finite-Element Temporomandibular Joint, Front. Physiol. 10:1156; after\n"
-              "  A. G. Hannam, I. Stavness, J. E. Lloyd, S. Fels (2008), A dynamic model of jaw and hyoid\n"
-              "  biomechanics during chewing, J. Biomech. 41(5):1069-1076.\n"
-              "  Frames: world = skull frame (+x subject left, +y posterior, +z superior); the mandible frame is\n"
-              "  the lineage's jaw frame; the hyoid is in the lineage's shifted position (0, 7, -7) mm.\n"
-              "  The mandible's centre of mass and inertia are an estimate (docs/fem-jaw-conversion.md).\n")
-       << "-->\n"
-       << "<robot name=\"fem_jaw\">\n";
-  const std::string scale = "scale=\"0.001 0.001 0.001\"";  // visual meshes are in mm
-  const auto visual = [&](const std::string& file) {
-    return "    <visual>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <geometry><mesh filename=\"" + file +
-           "\" " + scale + "/></geometry>\n    </visual>\n";
+  // Two variants: the disk model (the paper's: FEM disks, cartilage layers, disk ligaments) and the
+  // rigid-TMJ model (condyle spheres against the fossae, no disks).
+  const auto formatUrdf = [&](bool with_disks) {
+    std::ostringstream urdf;
+    urdf << "<?xml version=\"1.0\"?>\n"
+         << "<!--\n"
+         << commentSafe(
+                "  fem_jaw: a jaw model generated by `jawsim convert fem-jaw` from the data set anatomy/fem_jaw\n"
+                "  (model.yaml and meshes). Generated file: regenerate it rather than editing it.\n"
+                "  Source data: " +
+                source_info.at("repository").asString() + ", folder " + source_info.at("folder").asString() +
+                ", commit " + source_info.at("commit").asString() + ".\n  License of the data: " +
+                source_info.at("license").asString() +
+                "; the full text is the data set's LICENSE file.\n"
+                "  Model: B. Sagl, M. Schmid-Schwap, E. Piehslinger, M. Kundi, I. Stavness (2019), A Dynamic Jaw\n"
+                "  Model With a Finite-Element Temporomandibular Joint, Front. Physiol. 10:1156; after\n"
+                "  A. G. Hannam, I. Stavness, J. E. Lloyd, S. Fels (2008), A dynamic model of jaw and hyoid\n"
+                "  biomechanics during chewing, J. Biomech. 41(5):1069-1076.\n"
+                "  Frames: world = skull frame (+x subject left, +y posterior, +z superior); the mandible frame is\n"
+                "  the lineage's jaw frame; the hyoid is in the lineage's shifted position (0, 7, -7) mm.\n"
+                "  The mandible's centre of mass and inertia are an estimate (docs/fem-jaw-conversion.md).\n" +
+                (with_disks ? "  Variant: FEM TMJ disks between elastic-foundation cartilage layers, held by disk ligaments\n"
+                              "  (fem_jaw_rigid.urdf is the same jaw with a rigid TMJ instead).\n"
+                            : "  Variant: rigid TMJ (condyle spheres against the articular faces of the skull cartilages), no\n"
+                              "  FEM disks (fem_jaw.urdf is the same jaw with the disks).\n"))
+         << "-->\n"
+         << "<robot name=\"fem_jaw\">\n";
+    const std::string scale = "scale=\"0.001 0.001 0.001\"";  // visual meshes are in mm
+    const auto visual = [&](const std::string& file) {
+      return "    <visual>\n      <origin xyz=\"0 0 0\" rpy=\"0 0 0\"/>\n      <geometry><mesh filename=\"" + file +
+             "\" " + scale + "/></geometry>\n    </visual>\n";
+    };
+    urdf << "  <link name=\"skull\">\n"
+         << visual("meshes/cartilage_skull_left.obj") << visual("meshes/cartilage_skull_right.obj") << "  </link>\n";
+    urdf << "  <link name=\"mandible\">\n"
+         << "    <inertial>\n"
+         << "      <origin xyz=\"" << vec(report.p_mandible_com_m) << "\" rpy=\"0 0 0\"/>\n"
+         << "      <mass value=\"" << num(report.mandible.total.mass) << "\"/>\n"
+         << "      <inertia ixx=\"" << num(inertia_kgm2(0, 0)) << "\" ixy=\"" << num(inertia_kgm2(0, 1)) << "\" ixz=\""
+         << num(inertia_kgm2(0, 2)) << "\" iyy=\"" << num(inertia_kgm2(1, 1)) << "\" iyz=\"" << num(inertia_kgm2(1, 2))
+         << "\" izz=\"" << num(inertia_kgm2(2, 2)) << "\"/>\n"
+         << "    </inertial>\n"
+         << visual("meshes/mandible_anterior_body.obj") << visual("meshes/cartilage_mandible_left.obj")
+         << visual("meshes/cartilage_mandible_right.obj") << "  </link>\n";
+    urdf << "  <link name=\"hyoid\">\n" << visual("meshes/hyoid.obj") << "  </link>\n";
+    urdf << "  <joint name=\"mandible_joint\" type=\"floating\">\n"
+         << "    <parent link=\"skull\"/>\n    <child link=\"mandible\"/>\n"
+         << "    <origin xyz=\"" << vec(jaw_origin * kMmToM) << "\" rpy=\"0 0 0\"/>\n"
+         << "  </joint>\n";
+    urdf << "  <joint name=\"hyoid_joint\" type=\"fixed\">\n"
+         << "    <parent link=\"skull\"/>\n    <child link=\"hyoid\"/>\n"
+         << "    <origin xyz=\"" << vec(hyoid_origin * kMmToM) << "\" rpy=\"0 0 0\"/>\n"
+         << "  </joint>\n";
+    urdf << "  <jawsim version=\"1\" length_unit=\"mm\">\n"
+         << "    <gravity acceleration_m_per_s2=\"" << vec(gravity) << "\"/>\n"
+         << "    <body_damping body=\"mandible\" linear_Ns_per_m=\"" << num(linear_damping) << "\" angular_Nms_per_rad=\""
+         << num(angular_damping) << "\"/>\n";
+    for (const Marker& marker : markers) {
+      urdf << "    <marker name=\"" << marker.name << "\" body=\"" << marker.body << "\" point=\"" << vec(marker.p_B_mm)
+           << "\"/>\n";
+    }
+    urdf << "    <interincisal upper=\"upper_incisor\" lower=\"lower_incisor\"/>\n"
+         << "    <condyle_markers left=\"condyle_left\" right=\"condyle_right\"/>\n"
+         << muscles_xml.str() << groups_xml.str() << ligaments_xml.str();
+    if (with_disks) {
+      urdf << disks_xml.str() << cartilage_xml.str() << disk_contacts_xml.str() << disk_ligaments_xml.str();
+    } else {
+      urdf << tmj_xml.str();
+    }
+    urdf << bite_xml.str() << "  </jawsim>\n"
+         << "</robot>\n";
+    return urdf.str();
   };
-  urdf << "  <link name=\"skull\">\n"
-       << visual("meshes/cartilage_skull_left.obj") << visual("meshes/cartilage_skull_right.obj") << "  </link>\n";
-  urdf << "  <link name=\"mandible\">\n"
-       << "    <inertial>\n"
-       << "      <origin xyz=\"" << vec(report.p_mandible_com_m) << "\" rpy=\"0 0 0\"/>\n"
-       << "      <mass value=\"" << num(report.mandible.total.mass) << "\"/>\n"
-       << "      <inertia ixx=\"" << num(inertia_kgm2(0, 0)) << "\" ixy=\"" << num(inertia_kgm2(0, 1)) << "\" ixz=\""
-       << num(inertia_kgm2(0, 2)) << "\" iyy=\"" << num(inertia_kgm2(1, 1)) << "\" iyz=\"" << num(inertia_kgm2(1, 2))
-       << "\" izz=\"" << num(inertia_kgm2(2, 2)) << "\"/>\n"
-       << "    </inertial>\n"
-       << visual("meshes/mandible_anterior_body.obj") << visual("meshes/cartilage_mandible_left.obj")
-       << visual("meshes/cartilage_mandible_right.obj") << "  </link>\n";
-  urdf << "  <link name=\"hyoid\">\n" << visual("meshes/hyoid.obj") << "  </link>\n";
-  urdf << "  <joint name=\"mandible_joint\" type=\"floating\">\n"
-       << "    <parent link=\"skull\"/>\n    <child link=\"mandible\"/>\n"
-       << "    <origin xyz=\"" << vec(jaw_origin * kMmToM) << "\" rpy=\"0 0 0\"/>\n"
-       << "  </joint>\n";
-  urdf << "  <joint name=\"hyoid_joint\" type=\"fixed\">\n"
-       << "    <parent link=\"skull\"/>\n    <child link=\"hyoid\"/>\n"
-       << "    <origin xyz=\"" << vec(hyoid_origin * kMmToM) << "\" rpy=\"0 0 0\"/>\n"
-       << "  </joint>\n";
-  urdf << "  <jawsim version=\"1\" length_unit=\"mm\">\n"
-       << "    <gravity acceleration_m_per_s2=\"" << vec(gravity) << "\"/>\n"
-       << "    <body_damping body=\"mandible\" linear_Ns_per_m=\"" << num(linear_damping) << "\" angular_Nms_per_rad=\""
-       << num(angular_damping) << "\"/>\n";
-  for (const Marker& marker : markers) {
-    urdf << "    <marker name=\"" << marker.name << "\" body=\"" << marker.body << "\" point=\"" << vec(marker.p_B_mm)
-         << "\"/>\n";
-  }
   report.num_markers = static_cast<int>(markers.size());
-  urdf << "    <interincisal upper=\"upper_incisor\" lower=\"lower_incisor\"/>\n"
-       << "    <condyle_markers left=\"condyle_left\" right=\"condyle_right\"/>\n"
-       << muscles_xml.str() << groups_xml.str() << ligaments_xml.str() << tmj_xml.str() << bite_xml.str()
-       << "  </jawsim>\n"
-       << "</robot>\n";
 
   // --- write: everything complete under temporary names first, the URDF renamed last ----------
   try {
@@ -530,11 +675,14 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
     writers.back()->stream() << mesh.text;
     report.mesh_paths.push_back(out_dir / mesh.relative_path);
   }
+  report.rigid_urdf_path = out_dir / "fem_jaw_rigid.urdf";
+  writers.push_back(std::make_unique<fem::AtomicFileWriter>(report.rigid_urdf_path.string()));
+  writers.back()->stream() << formatUrdf(false);
   report.urdf_path = out_dir / "fem_jaw.urdf";
   writers.push_back(std::make_unique<fem::AtomicFileWriter>(report.urdf_path.string()));
-  writers.back()->stream() << urdf.str();
+  writers.back()->stream() << formatUrdf(true);
   for (auto& writer : writers) writer->finish();
-  for (auto& writer : writers) writer->commit();  // the URDF, last in the list, appears last
+  for (auto& writer : writers) writer->commit();  // the URDFs, last in the list, appear last
   return report;
 }
 

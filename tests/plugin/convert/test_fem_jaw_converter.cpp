@@ -1,6 +1,7 @@
-// The fem_jaw conversion: the generated URDF (parsed here with TinyXML2, independently of the
-// model loader) against model.yaml, the TMJ articular surfaces against the condyles, the atomic
-// write, and `jawsim convert` end to end. Skipped without the shared data.
+// The fem_jaw conversion: the generated URDFs (parsed here with TinyXML2, independently of the
+// model loader) against model.yaml, the TMJ articular surfaces against the condyles, the disk
+// model (also loaded through the model loader: disks meshed by TetGen, layers, ligaments), the
+// atomic write, and `jawsim convert` end to end. Skipped without the shared data.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <tinyxml2.h>
@@ -17,13 +18,17 @@
 #include <sstream>
 #include <string>
 
+#include "jawsim/fem_disk/contact/ef_contact.h"
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/geometry/triangle_bvh.h"
 #include "jawsim/fem_disk/io/obj_io.h"
 #include "jawsim/fem_disk/mesh/mass_properties.h"
 #include "jawsim/fem_disk/mesh/mesh_checks.h"
+#include "jawsim/fem_disk/mesh/surface_extraction.h"
 #include "jawsim/plugin/convert/fem_jaw_converter.h"
 #include "jawsim/plugin/convert/yaml_subset.h"
+#include "jawsim/plugin/model/model_loader.h"
+#include "jawsim/plugin/model/model_summary.h"
 
 namespace jawsim::plugin::convert {
 namespace {
@@ -77,11 +82,13 @@ double attributeDouble(const tinyxml2::XMLElement* e, const char* name) {
 struct Converted {
   fs::path out_dir;
   FemJawConversionReport report;
-  tinyxml2::XMLDocument urdf;
+  tinyxml2::XMLDocument urdf;       // fem_jaw_rigid.urdf (the rigid TMJ)
+  tinyxml2::XMLDocument disk_urdf;  // fem_jaw.urdf (the FEM disks)
   YamlNode yaml;
   std::map<std::string, Vector3d> body_origin_mm;  // link → origin in the world frame
 
   const tinyxml2::XMLElement* jawsim() const { return urdf.RootElement()->FirstChildElement("jawsim"); }
+  const tinyxml2::XMLElement* diskJawsim() const { return disk_urdf.RootElement()->FirstChildElement("jawsim"); }
   Vector3d toWorld(const tinyxml2::XMLElement* e, const char* point_attribute = "point") const {
     return body_origin_mm.at(e->Attribute("body")) + parseVector(e->Attribute(point_attribute));
   }
@@ -92,7 +99,8 @@ const Converted& converted() {
     auto* c = new Converted;
     c->out_dir = kScratch / "model";
     c->report = convertFemJaw(kData, c->out_dir);
-    EXPECT_EQ(c->urdf.LoadFile(c->report.urdf_path.c_str()), tinyxml2::XML_SUCCESS);
+    EXPECT_EQ(c->urdf.LoadFile(c->report.rigid_urdf_path.c_str()), tinyxml2::XML_SUCCESS);
+    EXPECT_EQ(c->disk_urdf.LoadFile(c->report.urdf_path.c_str()), tinyxml2::XML_SUCCESS);
     c->yaml = readYamlFile(kData / "model.yaml");
     c->body_origin_mm["skull"] = Vector3d::Zero();
     for (const tinyxml2::XMLElement* joint = c->urdf.RootElement()->FirstChildElement("joint"); joint;
@@ -462,6 +470,125 @@ TEST(FemJawConverter, MandibleInertiaIsTheEstimate) {
   EXPECT_LE(moments(2), moments(0) + moments(1));
 }
 
+TEST(FemJawConverter, TheDiskModelHasDisksLayersAndLigamentsAndNoRigidTmj) {
+  SKIP_WITHOUT_DATA();
+  const Converted& c = converted();
+  const tinyxml2::XMLElement* disk_ext = c.diskJawsim();
+  ASSERT_NE(disk_ext, nullptr);
+  EXPECT_EQ(countChildren(disk_ext, "tmj_contact"), 0);
+  EXPECT_EQ(countChildren(disk_ext, "disk"), 2);
+  EXPECT_EQ(countChildren(disk_ext, "cartilage"), 4);
+  EXPECT_EQ(countChildren(disk_ext, "disk_contact"), 4);
+  EXPECT_EQ(countChildren(disk_ext, "disk_ligament"), 8);
+  // Everything else is the rigid model's.
+  for (const char* same : {"muscle", "muscle_group", "marker", "ligament", "bite_plane"}) {
+    EXPECT_EQ(countChildren(disk_ext, same), countChildren(c.jawsim(), same)) << same;
+  }
+  EXPECT_EQ(countChildren(c.jawsim(), "disk"), 0);
+  EXPECT_EQ(countChildren(c.jawsim(), "disk_ligament"), 0);
+  EXPECT_EQ(c.report.num_disks, 2);
+  EXPECT_EQ(c.report.num_cartilages, 4);
+  EXPECT_EQ(c.report.num_disk_contacts, 4);
+  EXPECT_EQ(c.report.num_disk_ligaments, 8);
+  for (const tinyxml2::XMLElement* d = disk_ext->FirstChildElement("disk"); d; d = d->NextSiblingElement("disk")) {
+    EXPECT_DOUBLE_EQ(attributeDouble(d, "mass_kg"), 0.6e-3);
+    EXPECT_DOUBLE_EQ(attributeDouble(d, "rayleigh_mass_per_s"), 40);
+    EXPECT_DOUBLE_EQ(attributeDouble(d, "rayleigh_stiffness_s"), 0);
+    EXPECT_EQ(d->Attribute("max_edge_length"), nullptr) << "the lineage's tetgen -pQ: no refinement";
+    EXPECT_TRUE(fs::exists(c.out_dir / d->Attribute("surface"))) << d->Attribute("surface");
+    const tinyxml2::XMLElement* mr = d->FirstChildElement("mooney_rivlin");
+    EXPECT_DOUBLE_EQ(attributeDouble(mr, "c1_pa"), 9e5);
+    EXPECT_DOUBLE_EQ(attributeDouble(mr, "c2_pa"), 9e2);
+    EXPECT_DOUBLE_EQ(attributeDouble(mr, "bulk_modulus_pa"), 9e7);
+  }
+  for (const tinyxml2::XMLElement* k = disk_ext->FirstChildElement("cartilage"); k; k = k->NextSiblingElement("cartilage")) {
+    EXPECT_STREQ(k->Attribute("kind"), "shell");
+    EXPECT_DOUBLE_EQ(attributeDouble(k, "thickness"), 0.4);
+    EXPECT_DOUBLE_EQ(attributeDouble(k, "youngs_modulus_pa"), 2.7e6);
+    EXPECT_DOUBLE_EQ(attributeDouble(k, "poissons_ratio"), 0.49);
+    EXPECT_DOUBLE_EQ(attributeDouble(k, "damping_n_s_per_m"), 175);
+  }
+  int wrapped = 0;
+  for (const tinyxml2::XMLElement* l = disk_ext->FirstChildElement("disk_ligament"); l;
+       l = l->NextSiblingElement("disk_ligament")) {
+    EXPECT_DOUBLE_EQ(attributeDouble(l, "stiffness_N_per_m"), 2.5e5);
+    EXPECT_DOUBLE_EQ(attributeDouble(l, "damping_Ns_per_m"), 50);
+    const tinyxml2::XMLElement* cylinder = l->FirstChildElement("wrap_cylinder");
+    if (cylinder != nullptr) {
+      ++wrapped;
+      EXPECT_EQ(std::string(l->Attribute("name")).rfind("anterior_", 0), 0u) << l->Attribute("name");
+      EXPECT_STREQ(l->FirstChildElement("anchor")->Attribute("body"), "mandible");
+      EXPECT_STREQ(l->Attribute("initial_length"), "straight");
+      EXPECT_DOUBLE_EQ(attributeDouble(cylinder, "radius"), 4.0);
+    }
+  }
+  EXPECT_EQ(wrapped, 2);
+}
+
+TEST(FemJawConverter, TheDiskModelLoadsWithTheLineagesAttachmentsAndRestLengths) {
+  SKIP_WITHOUT_DATA();
+  const Converted& c = converted();
+  model::LoadReport load_report;
+  const auto m = model::loadJawModel(c.report.urdf_path, {}, &load_report);
+  EXPECT_TRUE(load_report.warnings.empty()) << load_report.warnings.front();
+  ASSERT_EQ(m->disks.size(), 2u);
+  EXPECT_EQ(m->disks[0].side, "left");
+  EXPECT_GE(m->disks[0].rest_mesh_G_m.numNodes(), 2713);
+  EXPECT_GE(m->disks[1].rest_mesh_G_m.numNodes(), 1816);
+  // Node i < S is OBJ vertex i (in G, m): the data set's first vertex of disc_left, rotated.
+  const fem::TriMesh left_obj = fem::readObj((c.out_dir / "meshes/disc_left.obj").string());
+  EXPECT_LT((m->disks[0].rest_mesh_G_m.nodes.col(0) - left_obj.vertices.col(0) * 1e-3).norm(), 1e-15);
+  // TetGen -pQ: the tet mesh fills the surface (the lineage: 523.1833 and 513.7749 mm³).
+  EXPECT_NEAR(fem::calcTetMeshVolume(m->disks[0].rest_mesh_G_m) * 1e9, 523.1833, 1e-3);
+  EXPECT_NEAR(fem::calcTetMeshVolume(m->disks[1].rest_mesh_G_m) * 1e9, 513.7749, 1e-3);
+  EXPECT_EQ(m->cartilages.size(), 4u);
+  EXPECT_EQ(m->disk_contacts.size(), 4u);
+  EXPECT_TRUE(m->tmj_contacts.empty());
+  for (const model::Cartilage& k : m->cartilages) {
+    ASSERT_NE(k.layer, nullptr) << k.name;
+    // The shells are the 0.4 mm layers (2V/A ≈ 0.39–0.40 mm).
+    EXPECT_NEAR(k.layer->getMeasuredThickness(), 0.4e-3, 0.03e-3) << k.name;
+  }
+  ASSERT_EQ(m->disk_ligaments.size(), 8u);
+  const model::DiskLigament& anterior_left = m->disk_ligaments[0];
+  EXPECT_EQ(anterior_left.name, "anterior_left");
+  EXPECT_EQ(anterior_left.nodes.size(), 20u);
+  Vector3d particle = Vector3d::Zero();
+  double weight_sum = 0;
+  for (std::size_t k = 0; k < anterior_left.nodes.size(); ++k) {
+    particle += anterior_left.weights[k] * m->disks[anterior_left.disk].rest_mesh_G_m.nodes.col(anterior_left.nodes[k]);
+    weight_sum += anterior_left.weights[k];
+  }
+  EXPECT_NEAR(weight_sum, 1.0, 1e-15);
+  EXPECT_LT((particle * 1e3 - Vector3d(55.350088, -11.363722, -2.577965)).norm(), 1e-3);
+  // The lineage's rest length: the straight initial length 4.9199 mm + the 4 mm slack.
+  EXPECT_NEAR(anterior_left.rest_length_m * 1e3, 8.9199, 0.01);
+  ASSERT_TRUE(anterior_left.has_wrap_cylinder);
+  EXPECT_EQ(anterior_left.wrap_cylinder.body, m->findBody("mandible"));
+  // Every ligament's rest length is model.yaml's.
+  for (const YamlNode& ligament : c.yaml.at("ligaments").at("list").getItems()) {
+    const std::string name = ligament.at("name").asString();
+    const auto found = std::find_if(m->disk_ligaments.begin(), m->disk_ligaments.end(),
+                                    [&](const model::DiskLigament& l) { return l.name == name; });
+    ASSERT_NE(found, m->disk_ligaments.end()) << name;
+    EXPECT_NEAR(found->rest_length_m * 1e3, ligament.at("rest_length").asDouble(), 0.01) << name;
+  }
+  // The right disk starts inside its condylar cartilage by up to 0.17 mm (model.yaml
+  // contact.initial_overlap_check), less than h = 0.4 mm: it loads, and the summary says so.
+  const model::DiskContact& right_condyle = m->disk_contacts[2];
+  ASSERT_EQ(m->cartilages[right_condyle.cartilage].name, "cartilage_mandible_right");
+  const model::Cartilage& layer = m->cartilages[right_condyle.cartilage];
+  const fem::ExtractedSurface surface = fem::extractSurface(m->disks[right_condyle.disk].rest_mesh_G_m);
+  const Eigen::VectorXd x = Eigen::Map<const Eigen::VectorXd>(surface.surface.vertices.data(), surface.surface.vertices.size());
+  fem::RigidPose pose;
+  model::calcInitialBodyPose(*m, layer.body, &pose.rotation, &pose.translation);
+  const double deepest_m = fem::requireNoDeepPenetration(*layer.layer, fem::ElasticFoundationLaw(layer.law), pose, x, "test");
+  EXPECT_NEAR(deepest_m * 1e3, 0.168, 0.005);
+  const std::string summary = model::formatModelSummary(*m);
+  EXPECT_NE(summary.find("disk_right_mandible"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("disk ligaments: 8"), std::string::npos) << summary;
+}
+
 TEST(FemJawConverter, MissingDataFileLeavesNoModel) {
   SKIP_WITHOUT_DATA();
   // A copy of the data set as links, without one mesh.
@@ -479,6 +606,7 @@ TEST(FemJawConverter, MissingDataFileLeavesNoModel) {
     EXPECT_NE(std::string(error.what()).find("cartilage_skull_left.obj"), std::string::npos) << error.what();
   }
   EXPECT_FALSE(fs::exists(out / "fem_jaw.urdf"));
+  EXPECT_FALSE(fs::exists(out / "fem_jaw_rigid.urdf"));
   EXPECT_FALSE(fs::exists(out)) << "nothing is written before every input has been read";
 }
 
@@ -529,6 +657,8 @@ TEST(FemJawConverter, CommandLineWritesTheSameModel) {
       << readText(kScratch / "cli.log");
   EXPECT_NE(readText(kScratch / "cli.log").find("muscles: 24"), std::string::npos) << readText(kScratch / "cli.log");
   EXPECT_EQ(readText(out / "fem_jaw.urdf"), readText(c.report.urdf_path)) << "the conversion is deterministic";
+  EXPECT_EQ(readText(out / "fem_jaw_rigid.urdf"), readText(c.report.rigid_urdf_path));
+  EXPECT_EQ(readText(out / "meshes/disc_right_v2.obj"), readText(c.out_dir / "meshes/disc_right_v2.obj"));
   EXPECT_EQ(readText(out / "meshes/tmj_articular_right.obj"), readText(c.out_dir / "meshes/tmj_articular_right.obj"));
 
   EXPECT_EQ(runJawsim("convert fem-jaw --data /nonexistent/fem_jaw --out \"" + (kScratch / "none").string() + "\"",
@@ -543,6 +673,8 @@ TEST(FemJawConverter, CommandLineWritesTheSameModel) {
   const fs::path built = fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw.urdf";
   if (fs::exists(built)) {
     EXPECT_EQ(readText(built), readText(c.report.urdf_path)) << built << " is stale: rebuild target fem_jaw_model";
+    const fs::path built_rigid = built.parent_path() / "fem_jaw_rigid.urdf";
+    EXPECT_EQ(readText(built_rigid), readText(c.report.rigid_urdf_path)) << built_rigid << " is stale";
   } else {
     std::printf("note: %s not built yet (target fem_jaw_model); not compared\n", built.c_str());
   }
