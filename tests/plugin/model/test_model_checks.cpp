@@ -224,7 +224,7 @@ TEST(ModelChecks, DuplicateNamesAndMissingParts) {
 
 TEST(ModelChecks, UnknownExtensionPartsWarnOrFailWhenStrict) {
   const std::string text = test::replaced(
-      test::replaced(goodText(), "<muscle_group name=\"g1\"", "<disk name=\"left\"/>\n    <muscle_group name=\"g1\""),
+      test::replaced(goodText(), "<muscle_group name=\"g1\"", "<meniscus name=\"left\"/>\n    <muscle_group name=\"g1\""),
       "fl_shape=\"0.5\"", "fl_shape=\"0.5\" max_length=\"70\"");
   const auto path = test::writeText("unknown.urdf", text);
   LoadReport report;
@@ -233,8 +233,8 @@ TEST(ModelChecks, UnknownExtensionPartsWarnOrFailWhenStrict) {
   ASSERT_EQ(report.warnings.size(), 2u);
   // Document order is not guaranteed across kinds; find each.
   const std::string all = report.warnings[0] + "\n" + report.warnings[1];
-  expectContains(all, {"unknown.urdf:" + std::to_string(test::lineOf(text, "<disk ")) + " <disk name='left'>",
-                       "unknown element <disk> inside <jawsim>",
+  expectContains(all, {"unknown.urdf:" + std::to_string(test::lineOf(text, "<meniscus ")) + " <meniscus name='left'>",
+                       "unknown element <meniscus> inside <jawsim>",
                        "unknown.urdf:" + std::to_string(test::lineOf(text, "<muscle name=\"m2\"")) +
                            " <muscle name='m2'>: unknown attribute 'max_length'"});
 
