@@ -306,11 +306,10 @@ class DiskElementReader {
       fem::requireNoDeepPenetration(*c.layer, law, pose, flatten(nodes),
                                     e.where() + ": disk '" + model_.disks[contact.disk].name + "' surface");
     } catch (const fem::InputError& error) {
-      throw fem::InputError(error.where(),
-                            error.problem() + " (cartilage '" + c.name + "' of thickness " +
-                                formatNumber(c.law.thickness_m) + " m on body '" + model_.bodies[c.body].name + "')",
+      throw fem::InputError(error.where(), error.problem(),
                             "move the disk or the layer apart at the initial pose (the disk mesh is in the world "
-                            "frame, the cartilage mesh in its body's frame), or check their units (length_unit)");
+                            "frame, the cartilage mesh in its body's frame), check their units (length_unit), or "
+                            "give the layer a larger thickness");
     }
   }
 

@@ -329,7 +329,7 @@ TEST_F(DiskElements, ADiskStartingDeeperThanTheLayerThickness) {
   writeMeshes(0.5, -0.1);  // the fossa's surface 0.5 mm below the disk's top: d = 0.5 mm ≥ h = 0.45 mm
   const std::string text = diskModel();
   expectContains(loadError(text), {at(text, "<disk_contact name=\"disk_fossa\"") + "<disk_contact name='disk_fossa'>",
-                                   "cartilage 'fossa'", "Fix: move the disk or the layer apart"});
+                                   "<cartilage name='fossa'>", "h = 0.45 mm", "Fix: move the disk or the layer apart"});
 }
 
 TEST_F(DiskElements, NonPositiveAndNonFiniteParameters) {
