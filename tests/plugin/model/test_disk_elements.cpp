@@ -221,6 +221,18 @@ TEST_F(DiskElements, LoadsInSiWithoutWarnings) {
   EXPECT_EQ(model->disk_contacts[1].area_mode, fem::EfAreaMode::kSharedPenetrating);
 }
 
+TEST_F(DiskElements, TetgenAndAbaqusMeshFilesLoadAlike) {
+  const auto reference = loadText(diskModel());
+  for (const char* file : {"disk_box.node", "disk_box.inp"}) {
+    fem::writeTetMesh(boxDisk(), (test::scratchFolder() / file).string());
+    const auto model = loadText(test::replaced(diskModel(), "mesh=\"disk_box.vtu\"", std::string("mesh=\"") + file + "\""));
+    const fem::TetMesh& mesh = model->disks[0].rest_mesh_G_m;
+    EXPECT_EQ(mesh.tets, reference->disks[0].rest_mesh_G_m.tets) << file;
+    EXPECT_LT((mesh.nodes - reference->disks[0].rest_mesh_G_m.nodes).norm(), 1e-15) << file;
+    EXPECT_NE(model->disks[0].mesh_file.string().find(file), std::string::npos);
+  }
+}
+
 TEST_F(DiskElements, RestLengthsAndWeightsMatchHandComputations) {
   const auto model = loadText(diskModel());
   ASSERT_EQ(model->disk_ligaments.size(), 4u);
