@@ -56,6 +56,16 @@ RunRecorder::RunRecorder(const system::JawSystem& system, RecordedTables tables)
     contact_.column_labels.push_back(c.name + "_penetration_m");
     contact_.column_labels.push_back(c.name + "_area_m2");
   }
+  for (const model::DiskContact& c : model.disk_contacts) {
+    appendXyz(c.name + "_F", "N", &contact_.column_labels);  // on the layer's body, from the disk
+    contact_.column_labels.push_back(c.name + "_peak_pressure_pa");
+    contact_.column_labels.push_back(c.name + "_area_m2");
+    contact_.column_labels.push_back(c.name + "_max_penetration_m");
+    contact_.column_labels.push_back(c.name + "_nodes");
+  }
+  if (!model.disks.empty()) {
+    for (const model::Disk& d : model.disks) appendXyz("tmj_" + d.side + "_reaction", "N", &contact_.column_labels);
+  }
   for (const model::BitePlane& b : model.bite_planes) {
     contact_.column_labels.push_back(b.name + "_force_N");
   }
@@ -123,6 +133,26 @@ void RunRecorder::record(const SimTK::State& state, double time_s) {
     double& side_max = model.tmj_contacts[c].side == "left" ? max_tmj_left_N_ : max_tmj_right_N_;
     side_max = std::max(side_max, magnitude);
   }
+  if (const disk::DiskForces* disks = system_.getDiskForces()) {
+    // The TMJ reaction of a side: what its disk applies to the skull's layers (the joint load).
+    const disk::DiskEvaluation& evaluation = disks->getEvaluation(state);
+    const disk::DiskSet& set = disks->getDiskSet();
+    std::vector<SimTK::Vec3> reaction(set.numDisks(), SimTK::Vec3(0));
+    for (size_t c = 0; c < set.getContacts().size(); ++c) {
+      const fem::EfContactData& data = evaluation.contacts[c];
+      appendVec3(evaluation.contact_body_force_G[c][1], &row);
+      row.insert(row.end(), {data.max_pressure_pa, data.contact_area_m2, data.max_penetration_m,
+                             static_cast<double>(data.num_contacts)});
+      if (set.getContacts()[c].body == 0) reaction[set.getContacts()[c].disk] += evaluation.contact_body_force_G[c][1];
+      max_disk_pressure_pa_ = std::max(max_disk_pressure_pa_, data.max_pressure_pa);
+      max_disk_penetration_m_ = std::max(max_disk_penetration_m_, data.max_penetration_m);
+    }
+    for (int d = 0; d < set.numDisks(); ++d) {
+      appendVec3(reaction[d], &row);
+      double& side_max = set.getDisks()[d].side == "left" ? max_tmj_left_N_ : max_tmj_right_N_;
+      side_max = std::max(side_max, reaction[d].norm());
+    }
+  }
   double bite_total_N = 0;
   for (int b = 0; b < static_cast<int>(model.bite_planes.size()); ++b) {
     const double f = system_.calcBiteForce(state, b);
@@ -153,6 +183,10 @@ void RunRecorder::addSummaryKeys(JsonValue* summary) const {
   summary->set("max_interincisal_gap_m", max_gap_m_);
   summary->set("final_interincisal_gap_m", final_gap_m_);
   summary->set("max_bite_force_n", max_bite_force_N_);
+  if (system_.getDiskForces() != nullptr) {
+    summary->set("peak_contact_pressure_pa", max_disk_pressure_pa_);
+    summary->set("max_disk_penetration_m", max_disk_penetration_m_);
+  }
   summary->set("max_tmj_reaction_n",
                JsonValue::object().set("left", max_tmj_left_N_).set("right", max_tmj_right_N_));
   if (has_condyles_) {

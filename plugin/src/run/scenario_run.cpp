@@ -16,6 +16,7 @@
 #include "jawsim/plugin/integrate/simbody_integrator.h"
 #include "jawsim/plugin/model/model_loader.h"
 #include "jawsim/plugin/muscle/excitation_source.h"
+#include "jawsim/plugin/output/disk_field_recorder.h"
 #include "jawsim/plugin/output/progress_reporter.h"
 #include "jawsim/plugin/output/run_recorder.h"
 #include "jawsim/plugin/output/sto_writer.h"
@@ -28,6 +29,10 @@ namespace jawsim::plugin::run {
 namespace {
 
 using fem::InputError;
+
+/// Simulated time between the disks' field frames (.vtu) [s]: 20 frames per second, a picture
+/// every 50 ms, against a table row every sample.
+constexpr double kDiskFrameInterval_s = 0.05;
 
 /// The scenario's excitations as the muscles see them; zero before t = 0 (while settling).
 class ScheduledExcitation : public muscle::ExcitationSource {
@@ -275,6 +280,8 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
   tables.ligaments = scenario.outputs.ligaments;
   tables.contact = scenario.outputs.contact;
   output::RunRecorder recorder(jaw, tables);
+  output::DiskFieldRecorder disk_fields(jaw, options.out_dir, options.write_files, kDiskFrameInterval_s);
+  if (options.write_files && jaw.getDiskForces() != nullptr) std::filesystem::create_directories(options.out_dir);
 
   long long steps = 0;
   double integration_wall_s = 0;
@@ -298,11 +305,12 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
                                       options.interactive_progress);
     const double sample_dt = 1.0 / scenario.outputs.sampling_hz;
     const long long samples = static_cast<long long>(std::llround(scenario.duration_s / sample_dt));
-    auto record = [&](const SimTK::State& s, double time_s) {
+    auto record = [&](const SimTK::State& s, double time_s, bool last) {
       jaw.getSystem().realize(s, SimTK::Stage::Acceleration);
       recorder.record(s, time_s);
+      disk_fields.record(s, time_s, last);
     };
-    record(advancer->getState(), 0.0);
+    record(advancer->getState(), 0.0, samples == 0);
     try {
       for (long long k = 1; k <= samples; ++k) {
         // k / f rather than k·(1/f): 0.235, not 0.23500000000000001, in the tables (the
@@ -318,11 +326,13 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
                                      " s (try a smaller step or a tighter accuracy)");
           }
         }
-        record(s, t_sample);
+        record(s, t_sample, k == samples);
         progress.update(t_sample);
       }
     } catch (const std::exception& e) {
       failure = e.what();
+      // The last good state's disk fields, for diagnosis.
+      disk_fields.record(advancer->getState(), advancer->getState().getTime(), true);
     }
     progress.finish();
     integration_wall_s =
@@ -345,6 +355,7 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
       .set("real_time_factor", integration_wall_s > 0 ? simulated_s / integration_wall_s : 0.0)
       .set("samples", recorder.getNumSamples());
   recorder.addSummaryKeys(&summary);
+  disk_fields.addSummaryKeys(&summary);
 
   if (options.write_files) {
     std::filesystem::create_directories(options.out_dir);

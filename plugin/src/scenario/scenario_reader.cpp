@@ -185,7 +185,7 @@ IntegratorSettings readIntegrator(const StrictElement& element) {
   element.checkChildren({});
   IntegratorSettings settings;
   const std::string type =
-      element.getChoice("type", {"rk-merson", "cpodes", "backward-euler"}, "rk-merson");
+      element.getChoice("type", {"rk-merson", "cpodes", "backward-euler"}, "backward-euler");
   settings.type = type == "rk-merson" ? IntegratorType::kRungeKuttaMerson
                   : type == "cpodes"  ? IntegratorType::kCPodes
                                       : IntegratorType::kBackwardEuler;

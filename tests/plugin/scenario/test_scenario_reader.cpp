@@ -99,7 +99,7 @@ TEST_F(ScenarioFiles, MinimalScenarioHasTheDocumentedDefaults) {
   EXPECT_TRUE(scenario.model_file.is_absolute());
   EXPECT_EQ(scenario.duration_s, 1.0);
   EXPECT_EQ(scenario.step_s, 0.01);
-  EXPECT_EQ(scenario.integrator.type, sc::IntegratorType::kRungeKuttaMerson);
+  EXPECT_EQ(scenario.integrator.type, sc::IntegratorType::kBackwardEuler);
   EXPECT_EQ(scenario.integrator.accuracy, 1e-4);
   EXPECT_TRUE(scenario.gravity_enabled);
   EXPECT_FALSE(scenario.initial_pose.settle);

@@ -68,6 +68,8 @@ class RunRecorder {
   bool has_condyles_ = false;
   double condyle_start_[2][3] = {};   ///< [left|right][xyz] m, at the first sample
   double condyle_last_[2][3] = {};
+  double max_disk_pressure_pa_ = 0;     ///< over every disk contact and sample
+  double max_disk_penetration_m_ = 0;
   bool recorded_any_ = false;
   long long num_samples_ = 0;
   double last_time_s_ = 0;

@@ -29,11 +29,11 @@ struct ScenarioOverride {
 enum class IntegratorType {
   kRungeKuttaMerson,  ///< Simbody RungeKuttaMersonIntegrator (explicit, error controlled)
   kCPodes,            ///< Simbody CPodesIntegrator (implicit BDF, for stiff rigid models)
-  kBackwardEuler,     ///< jawsim's coupled linearised backward Euler (needed with FEM disks)
+  kBackwardEuler,     ///< jawsim's coupled backward Euler (the default; the only one for FEM disks)
 };
 
 struct IntegratorSettings {
-  IntegratorType type = IntegratorType::kRungeKuttaMerson;
+  IntegratorType type = IntegratorType::kBackwardEuler;  ///< the default for every model (issue 4)
   double accuracy = 1e-4;  ///< relative accuracy of the error-controlled integrators, in (0, 1)
 };
 

@@ -1,0 +1,60 @@
+#pragma once
+/// @file
+/// DiskFieldRecorder: the FEM disks' fields of a run, for ParaView (DESIGN.md, "Outputs"):
+///  - `<disk>.pvd` with `.vtu` frames (folder `<disk>_frames/`): point fields displacement_m,
+///    von_mises_pa and max_principal_pa (nodal averages, rest-volume weighted) and
+///    contact_pressure_pa (the EF pressure on the surface nodes); cell fields von_mises_pa and
+///    max_principal_pa (per element, Cauchy stress);
+///  - `<cartilage>.pvd` with frames of each cartilage layer's articular surface in G and its
+///    contact_pressure_pa: at a layer vertex, the largest pressure of the disk nodes whose
+///    closest layer triangle uses that vertex;
+///  - the summary's `disks` object: per side peak_von_mises_pa, peak_max_principal_pa (over all
+///    recorded samples and elements), tets and nodes.
+/// Frames are written every `frame_interval_s` of simulated time and at the last sample;
+/// each file is written atomically, and the .pvd is rewritten with every frame, so a run that
+/// stops part-way leaves complete files up to its last frame.
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Simbody.h>
+
+#include "jawsim/fem_disk/io/pvd_io.h"
+#include "jawsim/plugin/output/json_writer.h"
+
+namespace jawsim::plugin::system {
+class JawSystem;
+}
+
+namespace jawsim::plugin::output {
+
+class DiskFieldRecorder {
+ public:
+  /// Records the disks of `system` (none: a no-op); frames go to `out_dir` when `write_files`.
+  DiskFieldRecorder(const system::JawSystem& system, std::filesystem::path out_dir, bool write_files,
+                    double frame_interval_s);
+
+  /// Samples the stresses at `state` (realized to Velocity) at time t [s]; writes a frame when
+  /// one is due or `last` is set.
+  void record(const SimTK::State& state, double time_s, bool last);
+  /// Adds `disks` (per side) to the summary.
+  void addSummaryKeys(JsonValue* summary) const;
+
+ private:
+  void writeFrames(const SimTK::State& state, double time_s);
+
+  const system::JawSystem& system_;
+  std::filesystem::path out_dir_;
+  bool write_files_;
+  double frame_interval_s_;
+  double next_frame_s_ = 0;
+  std::vector<double> peak_von_mises_pa_;     ///< [disks]
+  std::vector<double> peak_max_principal_pa_; ///< [disks]
+  std::vector<std::vector<fem::PvdFrame>> disk_frames_, cartilage_frames_;
+  // Per disk, the last sample's element fields (for the next frame).
+  std::vector<Eigen::VectorXd> element_von_mises_, element_max_principal_;
+};
+
+}  // namespace jawsim::plugin::output
