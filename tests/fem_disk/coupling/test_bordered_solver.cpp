@@ -164,5 +164,42 @@ TEST(BorderedSolver, ReportsASingularCoupledSystemAndANonDefiniteFemBlock) {
   EXPECT_FALSE(solver.factorize(negative));
 }
 
+// Two FEM blocks (two disks) on one unsymmetric border, against a dense LU of the whole arrow
+// matrix [A₁ 0 B₁; 0 A₂ B₂; E₁ E₂ C].
+TEST(BorderedSolver, TwoFemBlocksShareOneBorder) {
+  const FemBlock A1 = makeFemBlock(1e-3, 0.1), A2 = makeFemBlock(2e-3, 0.05);
+  const Eigen::Index n1 = A1.dense.rows(), n2 = A2.dense.rows(), m = 6;
+  const double scale = A1.dense.diagonal().mean();
+  const Eigen::MatrixXd B1 = randomMatrix(n1, m, 51, 0.2 * scale), B2 = randomMatrix(n2, m, 52, 0.2 * scale);
+  const Eigen::MatrixXd E1 = randomMatrix(m, n1, 53, 0.2 * scale), E2 = randomMatrix(m, n2, 54, 0.2 * scale);
+  Eigen::MatrixXd C = randomMatrix(m, m, 55, scale);
+  for (Eigen::Index i = 0; i < m; ++i) C(i, i) += 4.0 * m * scale;
+  BorderedSolver solver(2);
+  ASSERT_TRUE(solver.factorize(A1.upper, 0));
+  ASSERT_TRUE(solver.factorize(A2.upper, 1));
+  solver.setBorders({B1, B2}, {E1, E2}, C);
+  const Eigen::VectorXd f1 = randomMatrix(n1, 1, 56, 1.0), f2 = randomMatrix(n2, 1, 57, 1.0),
+                        g = randomMatrix(m, 1, 58, 1.0);
+  std::vector<Eigen::VectorXd> x;
+  Eigen::VectorXd y;
+  solver.solve({f1, f2}, g, &x, &y);
+  const Eigen::Index n = n1 + n2 + m;
+  Eigen::MatrixXd full = Eigen::MatrixXd::Zero(n, n);
+  full.block(0, 0, n1, n1) = A1.dense;
+  full.block(n1, n1, n2, n2) = A2.dense;
+  full.block(0, n1 + n2, n1, m) = B1;
+  full.block(n1, n1 + n2, n2, m) = B2;
+  full.block(n1 + n2, 0, m, n1) = E1;
+  full.block(n1 + n2, n1, m, n2) = E2;
+  full.block(n1 + n2, n1 + n2, m, m) = C;
+  Eigen::VectorXd rhs(n), mine(n);
+  rhs << f1, f2, g;
+  mine << x[0], x[1], y;
+  const Eigen::VectorXd reference = full.fullPivLu().solve(rhs);
+  EXPECT_LT((mine - reference).norm() / reference.norm(), 1e-10);
+  EXPECT_EQ(solver.numBlocks(), 2);
+  EXPECT_EQ(solver.numFemDofs(1), n2);
+}
+
 }  // namespace
 }  // namespace jawsim::fem
