@@ -17,12 +17,26 @@ void BorderedSolver::analyzePattern(const SparseMatrix& A_upper, int block) {
 }
 
 bool BorderedSolver::factorize(const SparseMatrix& A_upper, int block) {
+  bordered_ = false;
+  return factorizeBlock(A_upper, block);
+}
+
+bool BorderedSolver::factorizeBlock(const SparseMatrix& A_upper, int block) {
   Block& b = blocks_[block];
   if (!b.cholmod->isAnalyzed()) b.cholmod->analyzePattern(A_upper);
-  bordered_ = false;
   b.factorized = b.cholmod->factorize(A_upper);
   b.n = A_upper.rows();
   return b.factorized;
+}
+
+bool BorderedSolver::factorizeBlocks(const std::vector<const SparseMatrix*>& A_upper) {
+  JAWSIM_ASSERT(A_upper.size() == blocks_.size());
+  const int n = numBlocks();
+  int failures = 0;
+  bordered_ = false;
+#pragma omp parallel for num_threads(2) schedule(static, 1) reduction(+ : failures) if (n > 1)
+  for (int i = 0; i < n; ++i) failures += factorizeBlock(*A_upper[static_cast<size_t>(i)], i) ? 0 : 1;
+  return failures == 0;
 }
 
 void BorderedSolver::setBorders(const std::vector<Eigen::MatrixXd>& B, const std::vector<Eigen::MatrixXd>& E,
@@ -31,17 +45,22 @@ void BorderedSolver::setBorders(const std::vector<Eigen::MatrixXd>& B, const std
   JAWSIM_ASSERT(C.cols() == m && B.size() == blocks_.size() && E.size() == blocks_.size());
   C_size_ = m;
   Eigen::MatrixXd EZ = Eigen::MatrixXd::Zero(m, m);
-  Eigen::VectorXd column, solution;
-  for (size_t i = 0; i < blocks_.size(); ++i) {
-    Block& b = blocks_[i];
+  const int num_blocks = numBlocks();
+#pragma omp parallel for num_threads(2) schedule(static, 1) if (num_blocks > 1)
+  for (int i = 0; i < num_blocks; ++i) {
+    Block& b = blocks_[static_cast<size_t>(i)];
     JAWSIM_ASSERT(b.factorized && B[i].rows() == b.n && B[i].cols() == m && E[i].rows() == m && E[i].cols() == b.n);
     b.Z.resize(b.n, m);
+    Eigen::VectorXd column, solution;
     for (Eigen::Index j = 0; j < m; ++j) {
       column = B[i].col(j);
       b.cholmod->solve(column, &solution);
       b.Z.col(j) = solution;
     }
     b.E = E[i];
+  }
+  for (size_t i = 0; i < blocks_.size(); ++i) {
+    const Block& b = blocks_[i];
     // Column by column (matrix-vector products): Eigen would run this thin GEMM on its OpenMP
     // team, which on 2 busy cores made m = 12 take 17× as long as m = 6 (measured).
     for (Eigen::Index j = 0; j < m; ++j) EZ.col(j).noalias() += b.E * b.Z.col(j);

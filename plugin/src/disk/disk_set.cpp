@@ -1,5 +1,7 @@
 #include "jawsim/plugin/disk/disk_set.h"
 
+#include <algorithm>
+
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/material/mooney_rivlin.h"
 #include "jawsim/fem_disk/material/volumetric_energy.h"
@@ -7,6 +9,41 @@
 
 namespace jawsim::plugin::disk {
 namespace {
+
+/// The disk's rest mesh with every surface node that starts inside a cartilage layer it contacts
+/// moved out onto the layer's articular face (along the contact normal, by its penetration):
+/// the lineage's right disk overlaps its condylar cartilage by up to 0.17 mm at 73 nodes, which
+/// would otherwise start the run with ~25 MPa on those nodes and kick the jaw. Counts the moved
+/// nodes and the largest move [m] into `moved` and `largest_m`.
+fem::TetMesh resolveInitialOverlap(const model::JawModel& model, int d, int* moved, double* largest_m) {
+  fem::TetMesh mesh = model.disks[d].rest_mesh_G_m;
+  *moved = 0;
+  *largest_m = 0;
+  const fem::ExtractedSurface extracted = fem::extractSurface(mesh);
+  const fem::EfNodeSurface surface = fem::makeEfNodeSurface(extracted.surface, model.disks[d].name);
+  for (const model::DiskContact& contact : model.disk_contacts) {
+    if (contact.disk != d) continue;
+    const model::Cartilage& cartilage = model.cartilages[contact.cartilage];
+    fem::RigidPose pose;
+    model::calcInitialBodyPose(model, cartilage.body, &pose.rotation, &pose.translation);
+    Eigen::VectorXd x(3 * surface.numNodes());
+    for (int k = 0; k < surface.numNodes(); ++k) x.segment<3>(3 * k) = mesh.nodes.col(extracted.surface_to_node[k]);
+    fem::EfContactOptions options;
+    options.compute_jacobians = false;
+    options.warm_start = false;
+    fem::EfContactData data;
+    fem::calcEfContact(*cartilage.layer, fem::ElasticFoundationLaw(cartilage.law), surface, pose, x, Eigen::VectorXd(),
+                       fem::RigidTwist{}, options, &data);
+    for (int k = 0; k < surface.numNodes(); ++k) {
+      if (!data.in_contact[k]) continue;
+      const Eigen::Vector3d n(data.normal[3 * k], data.normal[3 * k + 1], data.normal[3 * k + 2]);
+      mesh.nodes.col(extracted.surface_to_node[k]) += data.penetration_m[k] * n;
+      ++*moved;
+      *largest_m = std::max(*largest_m, data.penetration_m[k]);
+    }
+  }
+  return mesh;
+}
 
 DiskBody makeDiskBody(const model::JawModel& model, int d, bool gravity) {
   const model::Disk& disk = model.disks[d];
@@ -25,10 +62,11 @@ DiskBody makeDiskBody(const model::JawModel& model, int d, bool gravity) {
   for (const model::DiskLigament& ligament : model.disk_ligaments) {
     if (ligament.disk == d) options.coupled_node_groups.push_back(ligament.nodes);
   }
-  // The density follows from the mass: build once with unit density to measure the volume.
+  const fem::TetMesh rest_mesh = resolveInitialOverlap(model, d, &body.initial_overlap_nodes, &body.initial_overlap_m);
+  // The density follows from the mass and the rest volume.
   double volume_m3 = 0;
   {
-    const fem::TetMesh& mesh = disk.rest_mesh_G_m;
+    const fem::TetMesh& mesh = rest_mesh;
     for (int e = 0; e < mesh.numTets(); ++e) {
       const Eigen::Vector3d a = mesh.nodes.col(mesh.tets(0, e));
       volume_m3 += (mesh.nodes.col(mesh.tets(1, e)) - a)
@@ -39,8 +77,8 @@ DiskBody makeDiskBody(const model::JawModel& model, int d, bool gravity) {
   JAWSIM_THROW_UNLESS(volume_m3 > 0 && disk.mass_kg > 0, where, "the disk has no positive volume or mass",
                       "give a positively oriented tet mesh and mass_kg > 0");
   options.density_kg_per_m3 = disk.mass_kg / volume_m3;
-  body.fem = std::make_shared<fem::FemModel>(disk.rest_mesh_G_m, material, options, where);
-  fem::ExtractedSurface extracted = fem::extractSurface(disk.rest_mesh_G_m);
+  body.fem = std::make_shared<fem::FemModel>(rest_mesh, material, options, where);
+  fem::ExtractedSurface extracted = fem::extractSurface(rest_mesh);
   body.surface_to_node = std::move(extracted.surface_to_node);
   body.surface = fem::makeEfNodeSurface(extracted.surface, where + " surface");
   body.gravity_force_N.resize(body.fem->numDofs());

@@ -15,6 +15,7 @@ namespace jawsim::plugin::integrate {
 namespace {
 
 constexpr double kSlowConvergenceRatio = 0.5;
+constexpr double kRunawayRatio = 10;
 
 double maxAbs(const SimTK::Vector& v) {
   double m = 0;
@@ -49,6 +50,12 @@ void BackwardEulerStepper::initialize(const SimTK::State& state) {
   jacobian_valid_ = false;
   stats_ = {};
   records_.clear();
+}
+
+void BackwardEulerStepper::setRigidFrozen(bool frozen) {
+  if (frozen == rigid_frozen_) return;
+  rigid_frozen_ = frozen;
+  jacobian_valid_ = false;
 }
 
 std::vector<BackwardEulerStepRecord> BackwardEulerStepper::takeStepRecords() {
@@ -90,11 +97,27 @@ bool BackwardEulerStepper::updateJacobian(double h, Iterate* it, bool at_predict
   const int nz = it->z.size();
   if (disk_block_) disk_block_->beginMatrix(trial_, h, at_predictor);
   Iterate plus = *it;
-  Eigen::MatrixXd jacobian(nu, nu);
+  Eigen::MatrixXd jacobian = Eigen::MatrixXd::Identity(nu, nu);
+  if (rigid_frozen_) {
+    // The rigid unknowns are held: r_u ≡ 0 and the border vanishes, so Δu = 0.
+    if (disk_block_) disk_block_->clearBorder();
+    z_diagonal_.setOnes(nz);
+    trial_is_iterate_ = false;
+    ++stats_.jacobian_updates;
+    jacobian_h_ = h;
+    if (disk_block_) {
+      jacobian_valid_ = disk_block_->endMatrix(jacobian);
+      stats_.factorizations = disk_block_->getFactorizations();
+      return jacobian_valid_;
+    }
+    jacobian_lu_.compute(jacobian);
+    jacobian_valid_ = true;
+    return true;
+  }
   for (int j = 0; j < nu; ++j) {
     const double du = 1e-7 * std::max(1.0, std::abs(it->u[j]));
     plus.u[j] = it->u[j] + du;
-    calcResidual(h, &plus);
+    calcResidual(h, &plus, false);  // the disks' own forces do not depend on u
     jacobian.col(j) = (plus.r_u - it->r_u) / du;
     if (disk_block_) disk_block_->setBorderColumn(trial_, j, du, h);
     plus.u[j] = it->u[j];
@@ -108,7 +131,7 @@ bool BackwardEulerStepper::updateJacobian(double h, Iterate* it, bool at_predict
       dz[i] = 1e-7 * std::max(1.0, std::abs(it->z[i]));
       plus.z[i] += dz[i];
     }
-    calcResidual(h, &plus);
+    calcResidual(h, &plus, false);
     for (int i = 0; i < nz; ++i) {
       z_diagonal_[i] = (plus.r_z[i] - it->r_z[i]) / dz[i];
       if (!(std::abs(z_diagonal_[i]) > 1e-12)) z_diagonal_[i] = 1.0;
@@ -128,7 +151,7 @@ bool BackwardEulerStepper::updateJacobian(double h, Iterate* it, bool at_predict
   return true;
 }
 
-void BackwardEulerStepper::calcResidual(double h, Iterate* it) {
+void BackwardEulerStepper::calcResidual(double h, Iterate* it, bool with_disks) {
   evaluate(*it, h);
   const SimTK::Vector& udot = trial_.getUDot();
   const SimTK::Vector& zdot = trial_.getZDot();
@@ -136,11 +159,24 @@ void BackwardEulerStepper::calcResidual(double h, Iterate* it) {
   it->r_z.resize(it->z.size());
   double norm = 0;
   for (int i = 0; i < it->u.size(); ++i) {
-    it->r_u[i] = it->u[i] - state_.getU()[i] - h * udot[i];
+    it->r_u[i] = rigid_frozen_ ? 0.0 : it->u[i] - state_.getU()[i] - h * udot[i];
     norm = std::max(norm, std::abs(it->r_u[i]));
   }
-  for (int i = 0; i < it->z.size(); ++i) it->r_z[i] = it->z[i] - state_.getZ()[i] - h * zdot[i];
-  if (disk_block_) norm = std::max(norm, disk_block_->calcResidual(state_, trial_, it->v, h, &it->r_v));
+  for (int i = 0; i < it->z.size(); ++i) {
+    it->r_z[i] = rigid_frozen_ ? 0.0 : it->z[i] - state_.getZ()[i] - h * zdot[i];
+  }
+  if (disk_block_ && with_disks) {
+    // With disks the merit is the kinetic-energy norm √(r_uᵀ M_r r_u + Σ r_vᵀ M⁻¹ r_v): a
+    // smooth norm in which Newton's direction descends, and one that weighs a light disk node's
+    // residual by its mass rather than letting the lightest node decide.
+    SimTK::Vector r(it->r_u.size()), Mr;
+    for (int i = 0; i < r.size(); ++i) r[i] = it->r_u[i];
+    system_.getMatterSubsystem().multiplyByM(trial_, r, Mr);
+    double energy = 0;
+    for (int i = 0; i < r.size(); ++i) energy += r[i] * Mr[i];
+    energy += disk_block_->calcResidual(state_, trial_, it->v, h, &it->r_v);
+    norm = std::sqrt(std::max(0.0, energy));
+  }
   trial_is_iterate_ = true;
   it->residual = std::isfinite(norm) && allFinite(zdot) ? norm : std::numeric_limits<double>::infinity();
 }
@@ -151,7 +187,7 @@ bool BackwardEulerStepper::tryStep(double h) {
   bool accepted = false;
   last_failure_ = "Newton did not converge or the state became non-finite";
   try {
-    accepted = tryNewton(h);
+    accepted = settings_.newton == NewtonMode::kLinearized ? tryLinearizedStep(h) : tryNewton(h);
   } catch (const std::exception& e) {
     last_failure_ = e.what();
     accepted = false;
@@ -166,14 +202,47 @@ bool BackwardEulerStepper::tryStep(double h) {
   return accepted;
 }
 
+bool BackwardEulerStepper::tryLinearizedStep(double h) {
+  const int nu = state_.getNU();
+  const int nz = state_.getNZ();
+  const int num_disks = disk_block_ ? disk_block_->numDisks() : 0;
+  Iterate current;
+  current.u = state_.getU();
+  current.z = state_.getZ();
+  if (disk_block_) current.v = disk_block_->getVelocities(state_);
+  calcResidual(h, &current);
+  if (!std::isfinite(current.residual) || !updateJacobian(h, &current, true)) {
+    if (disk_block_ && disk_block_->getInvertedElement() >= 0) last_failure_ = disk_block_->describeInversion();
+    return false;
+  }
+  ++stats_.newton_iterations;
+  Eigen::VectorXd du;
+  std::vector<Eigen::VectorXd> dv;
+  if (disk_block_) {
+    disk_block_->solve(current.r_v, current.r_u, &dv, &du);
+  } else {
+    du = -jacobian_lu_.solve(current.r_u);
+  }
+  for (int i = 0; i < nu; ++i) current.u[i] += du[i];
+  for (int i = 0; i < nz; ++i) current.z[i] -= current.r_z[i] / z_diagonal_[i];
+  for (int d = 0; d < num_disks; ++d) current.v[d] += dv[d];
+  calcResidual(h, &current);  // realizes the new state (its residual is not driven to zero)
+  jacobian_valid_ = false;    // the next step linearises afresh
+  if (!std::isfinite(current.residual)) {
+    if (disk_block_ && disk_block_->getInvertedElement() >= 0) last_failure_ = disk_block_->describeInversion();
+    return false;
+  }
+  return acceptTrial(1);
+}
+
 bool BackwardEulerStepper::tryNewton(double h) {
   const int nu = state_.getNU();
   const int nz = state_.getNZ();
   const int num_disks = disk_block_ ? disk_block_->numDisks() : 0;
   // Explicit predictor from the accelerations at t_n (the disks keep their velocities).
   Iterate current, trial;
-  current.u = state_.getU() + h * state_.getUDot();
-  current.z = state_.getZ() + h * state_.getZDot();
+  current.u = rigid_frozen_ ? state_.getU() : state_.getU() + h * state_.getUDot();
+  current.z = rigid_frozen_ ? state_.getZ() : state_.getZ() + h * state_.getZDot();
   if (disk_block_) current.v = disk_block_->getVelocities(state_);
   calcResidual(h, &current);
   const auto noteInversion = [&]() {
@@ -204,6 +273,8 @@ bool BackwardEulerStepper::tryNewton(double h) {
     const double max_dz = nz > 0 ? dz.lpNorm<Eigen::Infinity>() : 0.0;
     double max_dx = 0;  // the disk nodes' position update h‖Δv‖∞ [m]
     for (int d = 0; d < num_disks; ++d) max_dx = std::max(max_dx, h * dv[d].lpNorm<Eigen::Infinity>());
+    double max_force = 0;  // the disk nodes' residual force ‖r_v‖∞/h [N]
+    for (int d = 0; d < num_disks; ++d) max_force = std::max(max_force, current.r_v[d].lpNorm<Eigen::Infinity>() / h);
     if (!std::isfinite(max_du) || !std::isfinite(max_dz) || !std::isfinite(max_dx)) return false;
     for (int i = 0; i < nu; ++i) trial.u[i] = current.u[i] + du[i];
     for (int i = 0; i < nz; ++i) trial.z[i] = current.z[i] + dz[i];
@@ -212,7 +283,7 @@ bool BackwardEulerStepper::tryNewton(double h) {
     // realized, is then within the tolerance of the solution and is accepted as it is.
     if (max_du <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial.u) &&
         max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial.z) &&
-        max_dx <= settings_.disk_position_tolerance_m) {
+        (max_dx <= settings_.disk_position_tolerance_m || max_force <= settings_.disk_force_tolerance_n)) {
       if (!trial_is_iterate_) calcResidual(h, &current);
       return acceptTrial(iteration);
     }
@@ -226,7 +297,10 @@ bool BackwardEulerStepper::tryNewton(double h) {
     calcResidual(h, &trial);
     const bool z_settled =
         max_dz <= settings_.velocity_tolerance + settings_.relative_tolerance * maxAbs(trial.z);
-    if (!z_settled && std::isfinite(trial.residual)) {
+    // (A stale matrix can still throw u and v far off, which shows as a residual grown tenfold:
+    // that update goes through the refresh below instead.)
+    if (!z_settled && std::isfinite(trial.residual) &&
+        (fresh_jacobian || trial.residual < kRunawayRatio * current.residual)) {
       std::swap(current, trial);
       fresh_jacobian = false;
       continue;

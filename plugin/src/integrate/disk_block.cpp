@@ -100,11 +100,11 @@ double DiskBlock::calcResidual(const SimTK::State& state_n, const SimTK::State& 
       for (int i = 0; i < 3; ++i) {
         const int k = 3 * n + i;
         r[k] = mass[n] * (v[d][k] - v_n[k]) - h * (force[k] - body.rayleigh_mass_per_s * mass[n] * v[d][k]);
-        merit = std::max(merit, std::abs(r[k]) / mass[n]);
+        merit += r[k] * r[k] / mass[n];
       }
     }
   }
-  return std::isfinite(merit) ? merit : std::numeric_limits<double>::infinity();
+  return std::isfinite(merit) ? merit : std::numeric_limits<double>::infinity();  // Σ r²/m [kg·m²/s²]
 }
 
 std::string DiskBlock::describeInversion() const {
@@ -261,14 +261,21 @@ void DiskBlock::setBorderColumn(const SimTK::State& perturbed, int j, double du,
   }
 }
 
+void DiskBlock::clearBorder() {
+  for (int d = 0; d < numDisks(); ++d) {
+    border_B_[d].setZero();
+    border_E_[d].setZero();
+  }
+}
+
 bool DiskBlock::endMatrix(const Eigen::MatrixXd& C) {
   const Clock::time_point start = Clock::now();
-  for (int d = 0; d < numDisks(); ++d) {
-    ++factorizations_;
-    if (!solver_.factorize(matrix_[d], d)) {
-      times_.factorization_s += secondsSince(start);
-      return false;
-    }
+  std::vector<const fem::SparseMatrix*> blocks;
+  for (const fem::SparseMatrix& A : matrix_) blocks.push_back(&A);
+  factorizations_ += numDisks();
+  if (!solver_.factorizeBlocks(blocks)) {
+    times_.factorization_s += secondsSince(start);
+    return false;
   }
   bool ok = true;
   try {

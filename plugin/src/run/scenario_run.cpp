@@ -171,15 +171,18 @@ class SimbodyAdvancer final : public Advancer {
 
 class BackwardEulerAdvancer final : public Advancer {
  public:
-  BackwardEulerAdvancer(const SimTK::MultibodySystem& system, double step_s, const disk::DiskForces* disks)
-      : stepper_(system, makeSettings(step_s), disks) {}
+  BackwardEulerAdvancer(const SimTK::MultibodySystem& system, double step_s, scenario::NewtonChoice newton,
+                        const disk::DiskForces* disks)
+      : stepper_(system, makeSettings(step_s, newton, disks != nullptr), disks) {}
   void initialize(const SimTK::State& state) override { stepper_.initialize(state); }
   void stepTo(double time_s) override { stepper_.stepTo(time_s); }
   const SimTK::State& getState() const override { return stepper_.getState(); }
   long long getNumSteps() const override { return stepper_.getStats().steps; }
+  void setRigidFrozen(bool frozen) { stepper_.setRigidFrozen(frozen); }
   void addStatistics(output::JsonValue* summary) const override {
     const integrate::BackwardEulerStats& stats = stepper_.getStats();
-    summary->set("realizations", stats.realizations)
+    summary->set("newton", stepper_.getSettings().newton == integrate::NewtonMode::kLinearized ? "linearized" : "full")
+        .set("realizations", stats.realizations)
         .set("newton_iterations_total", stats.newton_iterations)
         .set("jacobian_updates", stats.jacobian_updates)
         .set("step_cuts", stats.step_cuts);
@@ -199,9 +202,12 @@ class BackwardEulerAdvancer final : public Advancer {
   }
 
  private:
-  static integrate::BackwardEulerSettings makeSettings(double step_s) {
+  static integrate::BackwardEulerSettings makeSettings(double step_s, scenario::NewtonChoice newton, bool disks) {
     integrate::BackwardEulerSettings settings;
     settings.step_s = step_s;
+    const bool linearized = newton == scenario::NewtonChoice::kLinearized ||
+                            (newton == scenario::NewtonChoice::kAuto && disks);
+    settings.newton = linearized ? integrate::NewtonMode::kLinearized : integrate::NewtonMode::kFull;
     return settings;
   }
   integrate::BackwardEulerStepper stepper_;
@@ -209,7 +215,8 @@ class BackwardEulerAdvancer final : public Advancer {
 
 std::unique_ptr<Advancer> makeAdvancer(const system::JawSystem& jaw, const scenario::Scenario& scenario) {
   if (scenario.integrator.type == scenario::IntegratorType::kBackwardEuler) {
-    return std::make_unique<BackwardEulerAdvancer>(jaw.getSystem(), scenario.step_s, jaw.getDiskForces());
+    return std::make_unique<BackwardEulerAdvancer>(jaw.getSystem(), scenario.step_s, scenario.integrator.newton,
+                                                   jaw.getDiskForces());
   }
   return std::make_unique<SimbodyAdvancer>(jaw.getSystem(), integratorName(scenario.integrator.type),
                                            scenario.integrator.accuracy, scenario.step_s);
@@ -288,6 +295,22 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
   std::string failure;
   const auto integration_start = std::chrono::steady_clock::now();
   try {
+    if (jaw.getDiskForces() != nullptr && scenario.initial_pose.disk_settle_time_s > 0) {
+      // The disks relax between bones held still, before anything else (see InitialPose).
+      const double settle_s = scenario.initial_pose.disk_settle_time_s;
+      state.setTime(-settle_s);
+      BackwardEulerAdvancer disk_settler(jaw.getSystem(), scenario.step_s, scenario.integrator.newton,
+                                         jaw.getDiskForces());
+      disk_settler.setRigidFrozen(true);
+      disk_settler.initialize(state);
+      disk_settler.stepTo(0.0);
+      steps += disk_settler.getNumSteps();
+      output::JsonValue settle_summary = output::JsonValue::object();
+      disk_settler.addStatistics(&settle_summary);
+      summary.set("disk_settle_time_s", settle_s).set("disk_settle", std::move(settle_summary));
+      state = disk_settler.getState();
+      state.setTime(0.0);
+    }
     if (scenario.initial_pose.settle) {
       // Settle with zero excitation over [−T, 0], so the recorded run starts at t = 0.
       state.setTime(-scenario.initial_pose.settle_time_s);

@@ -181,9 +181,13 @@ void readTime(const StrictElement& element, Scenario* scenario) {
 }
 
 IntegratorSettings readIntegrator(const StrictElement& element) {
-  element.checkAttributes({"type", "accuracy"});
+  element.checkAttributes({"type", "accuracy", "newton"});
   element.checkChildren({});
   IntegratorSettings settings;
+  const std::string newton = element.getChoice("newton", {"auto", "full", "linearized"}, "auto");
+  settings.newton = newton == "full" ? NewtonChoice::kFull
+                    : newton == "linearized" ? NewtonChoice::kLinearized
+                                             : NewtonChoice::kAuto;
   const std::string type =
       element.getChoice("type", {"rk-merson", "cpodes", "backward-euler"}, "backward-euler");
   settings.type = type == "rk-merson" ? IntegratorType::kRungeKuttaMerson
@@ -227,10 +231,15 @@ MandibleOffset readMandibleOffset(const StrictElement& element) {
 }
 
 InitialPose readInitialPose(const StrictElement& element) {
-  element.checkAttributes({"settle", "settle_time_s"});
+  element.checkAttributes({"settle", "settle_time_s", "disk_settle_time_s"});
   element.checkChildren({"mandible_offset"});
   InitialPose pose;
   pose.settle = element.getBool("settle", false);
+  pose.disk_settle_time_s = element.getDouble("disk_settle_time_s", pose.disk_settle_time_s);
+  if (!(pose.disk_settle_time_s >= 0)) {
+    element.failAttribute("disk_settle_time_s", "is " + formatDouble(pose.disk_settle_time_s) + "; it must be >= 0",
+                          "give the disks' settling time in seconds, or 0 to start the disks as they are");
+  }
   if (pose.settle) {
     pose.settle_time_s = element.getDouble("settle_time_s", 0.5);
     if (!(pose.settle_time_s > 0)) {

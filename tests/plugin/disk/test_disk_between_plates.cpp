@@ -99,3 +99,69 @@ TEST(DiskBetweenPlates, AFreeFloatingDiskConservesItsLinearMomentum) {
 }
 
 }  // namespace
+
+namespace {
+
+// The linearised step (one Newton update per step) conserves the free disk's momentum too: the
+// internal forces and their tangent sum to zero over the nodes, so any linear update does.
+TEST(DiskBetweenPlates, LinearizedStepsTakeOneUpdateAndConserveMomentum) {
+  jaw_test::DiskBetweenPlatesOptions options;
+  options.gap_m = 5e-3;
+  options.rayleigh_mass_per_s = 0;
+  options.side_ligaments = false;
+  jawsim::plugin::model::JawModel free_model = jaw_test::makeDiskBetweenPlates(options);
+  free_model.disk_contacts.clear();
+  auto model = std::make_shared<const jawsim::plugin::model::JawModel>(free_model);
+  jawsim::plugin::system::SystemOptions no_gravity;
+  no_gravity.gravity = false;
+  JawSystem jaw(model, noExcitation(), no_gravity);
+  const jawsim::plugin::disk::DiskForces& disks = *jaw.getDiskForces();
+  SimTK::State state = jaw.makeInitialState();
+  const Eigen::VectorXd x0 = disks.getNodePositions(state, 0);
+  Eigen::VectorXd v(x0.size());
+  for (int n = 0; n < x0.size() / 3; ++n) {
+    const Eigen::Vector3d x = x0.segment<3>(3 * n);
+    v.segment<3>(3 * n) = Eigen::Vector3d(0.01, 0, 0) + Eigen::Vector3d(0, 0, 0.2).cross(x) + Eigen::Vector3d(0, 0, -0.1 * x.z());
+  }
+  disks.setNodeVelocities(state, 0, v);
+  const Eigen::VectorXd& mass = disks.getDiskSet().getDisks()[0].fem->getLumpedMass();
+  const auto momentum = [&](const Eigen::VectorXd& velocities) {
+    Eigen::Vector3d p = Eigen::Vector3d::Zero();
+    for (int n = 0; n < mass.size(); ++n) p += mass[n] * velocities.segment<3>(3 * n);
+    return p;
+  };
+  BackwardEulerSettings settings;
+  settings.newton = jawsim::plugin::integrate::NewtonMode::kLinearized;
+  BackwardEulerStepper stepper(jaw.getSystem(), settings, &disks);
+  stepper.initialize(state);
+  stepper.stepTo(0.02);
+  EXPECT_EQ(stepper.getStats().step_cuts, 0);
+  EXPECT_EQ(stepper.getStats().newton_iterations, stepper.getStats().steps);
+  EXPECT_EQ(stepper.getStats().steps, 20);
+  EXPECT_LT((momentum(disks.getNodeVelocities(stepper.getState(), 0)) - momentum(v)).norm(), 1e-9 * momentum(v).norm());
+}
+
+TEST(DiskBetweenPlates, AnInitialOverlapIsMovedOutOfTheLayerAndTheFrozenBonesStayPut) {
+  jaw_test::DiskBetweenPlatesOptions options;
+  options.gap_m = -0.06e-3;  // the mandible's plate starts 0.06 mm inside the disk's top face
+  auto model = std::make_shared<const jawsim::plugin::model::JawModel>(jaw_test::makeDiskBetweenPlates(options));
+  JawSystem jaw(model, noExcitation());
+  const jawsim::plugin::disk::DiskForces& disks = *jaw.getDiskForces();
+  const jawsim::plugin::disk::DiskBody& body = disks.getDiskSet().getDisks()[0];
+  const int top_face_nodes = (options.divisions + 1) * (options.divisions + 1);
+  EXPECT_EQ(body.initial_overlap_nodes, top_face_nodes);
+  EXPECT_NEAR(body.initial_overlap_m, 0.06e-3, 1e-12);
+  SimTK::State state = jaw.makeInitialState();
+  jaw.getSystem().realize(state, SimTK::Stage::Velocity);
+  EXPECT_LT(disks.getEvaluation(state).contacts[1].max_penetration_m, 1e-12);
+  // Frozen bones: the disk settles under its weight, the mandible does not move.
+  BackwardEulerStepper stepper(jaw.getSystem(), BackwardEulerSettings{}, &disks);
+  stepper.setRigidFrozen(true);
+  stepper.initialize(state);
+  stepper.stepTo(0.02);
+  EXPECT_EQ(stepper.getState().getU().normInf(), 0.0);
+  EXPECT_EQ((stepper.getState().getQ() - state.getQ()).normInf(), 0.0);
+  EXPECT_GT((disks.getNodePositions(stepper.getState(), 0) - disks.getNodePositions(state, 0)).norm(), 0.0);
+}
+
+}  // namespace

@@ -44,7 +44,6 @@ Residuals calcResiduals(const JawSystem& jaw, DiskBlock* block, const SimTK::Sta
 
 TEST(DiskBlock, MatrixBlocksMatchFiniteDifferencesOfTheCoupledResidual) {
   jaw_test::DiskBetweenPlatesOptions options;
-  options.gap_m = -0.06e-3;  // the mandible's plate starts 0.06 mm into the disk: contact on both faces
   auto model = std::make_shared<const jawsim::plugin::model::JawModel>(jaw_test::makeDiskBetweenPlates(options));
   JawSystem jaw(model, std::make_shared<jawsim::plugin::muscle::ConstantExcitation>(std::vector<double>{}));
   const jawsim::plugin::disk::DiskForces& disks = *jaw.getDiskForces();
@@ -53,11 +52,12 @@ TEST(DiskBlock, MatrixBlocksMatchFiniteDifferencesOfTheCoupledResidual) {
   SimTK::State trial = state_n;
   DiskBlock block(jaw.getSystem(), disks);
 
-  // The iterate: the disk shifted 0.02 mm down, so that both faces penetrate their plates, at
+  // The iterate: the disk stretched 0.02 mm into each plate, so that both faces penetrate, at
   // rest (the damping forces' position derivatives, which the matrix omits as ArtiSynth does,
   // then vanish; their velocity derivatives are checked in full).
   Eigen::VectorXd x0 = disks.getNodePositions(state_n, 0);
-  for (int n = 0; n < x0.size() / 3; ++n) x0[3 * n + 2] -= 0.02e-3;
+  const double stretch = 1 + 0.04e-3 / options.disk_thickness_m;
+  for (int n = 0; n < x0.size() / 3; ++n) x0[3 * n + 2] = stretch * x0[3 * n + 2] - 0.02e-3;
   disks.setNodePositions(state_n, 0, x0);
   jaw.getSystem().realize(state_n, SimTK::Stage::Acceleration);
   std::vector<Eigen::VectorXd> v = block.getVelocities(state_n);
@@ -85,7 +85,7 @@ TEST(DiskBlock, MatrixBlocksMatchFiniteDifferencesOfTheCoupledResidual) {
   const int n_dofs = static_cast<int>(x0.size());
   std::vector<int> columns;
   for (int n = 0; n < n_dofs / 3; ++n) {
-    const bool on_face = x0[3 * n + 2] < 0 || x0[3 * n + 2] > options.disk_thickness_m - 0.03e-3;
+    const bool on_face = x0[3 * n + 2] < 0 || x0[3 * n + 2] > options.disk_thickness_m;
     if (on_face && n % 7 == 0) {
       for (int i = 0; i < 3; ++i) columns.push_back(3 * n + i);
     }
@@ -105,7 +105,7 @@ TEST(DiskBlock, MatrixBlocksMatchFiniteDifferencesOfTheCoupledResidual) {
       for (int i = 0; i < dA.size(); ++i)
         if (std::abs(dA[i]) + std::abs(A(i, k)) > 1e-3 * dA.norm()) printf("  row %d: A %g fd %g\n", i, A(i, k), dA[i]);
     }
-    EXPECT_LT((E.col(k) - dE).norm(), 1e-6 * std::max(dE.norm(), 1e-3 * E.norm())) << "E column " << k;
+    EXPECT_LE((E.col(k) - dE).norm(), 1e-6 * std::max(dE.norm(), 1e-3 * E.norm())) << "E column " << k;
     ++jawsim::test::derivativeChecksRun();
   }
   for (int j = 0; j < u.size(); ++j) {

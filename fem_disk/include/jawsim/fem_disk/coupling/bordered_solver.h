@@ -47,8 +47,11 @@ class BorderedSolver {
   /// Returns false if A is not positive definite (the border is then invalid until the next
   /// success).
   bool factorize(const SparseMatrix& A_upper, int block = 0);
+  /// Factorises every block, A[i] for block i, on up to two threads (one block each; the blocks
+  /// are independent). Returns false if any block is not positive definite.
+  bool factorizeBlocks(const std::vector<const SparseMatrix*>& A_upper);
   /// Sets the border for the current factors: B_i (n_i×m), E_i (m×n_i) per block, C (m×m); forms
-  /// Z_i = A_i⁻¹B_i and the LU of S = C − Σ E_i Z_i. Requires every block factorised. Throws
+  /// Z_i = A_i⁻¹B_i (the blocks on up to two threads) and the LU of S = C − Σ E_i Z_i. Requires every block factorised. Throws
   /// std::runtime_error if S is numerically singular — its smallest singular value (estimated as
   /// rcond(S)·‖S‖₁) is at most kSingularTolerance·(‖C‖₁ + ‖Σ E_i Z_i‖₁) — since the coupled
   /// system then is.
@@ -84,6 +87,9 @@ class BorderedSolver {
   CholmodSolver& updFemSolver(int block = 0) { return *blocks_[block].cholmod; }
 
  private:
+  /// factorize without touching the shared border state (safe on one thread per block).
+  bool factorizeBlock(const SparseMatrix& A_upper, int block);
+
   struct Block {
     std::unique_ptr<CholmodSolver> cholmod = std::make_unique<CholmodSolver>();
     bool factorized = false;

@@ -26,7 +26,11 @@ namespace jawsim::plugin::disk {
 struct DiskBody {
   std::string name;
   std::string side;
-  std::shared_ptr<const fem::FemModel> fem;  ///< rest mesh in G at the initial pose [m]
+  /// Rest mesh in G at the initial pose [m]: the model's, with the surface nodes that start inside
+  /// a cartilage layer moved out onto its articular face (see initial_overlap_nodes).
+  std::shared_ptr<const fem::FemModel> fem;
+  int initial_overlap_nodes = 0;             ///< surface nodes moved out of a layer at load
+  double initial_overlap_m = 0;              ///< the largest such move [m]
   /// The disk's boundary: surface vertex k is node surface_to_node[k] (strictly increasing).
   std::vector<int> surface_to_node;
   fem::EfNodeSurface surface;                ///< triangles over the surface vertices, tributary areas
@@ -55,8 +59,10 @@ struct DiskLigamentPair {
 
 class DiskSet {
  public:
-  /// Builds the disks of `model` (which must have passed the loader's checks). Each disk's
-  /// density is its mass over its rest volume; its stiffness pattern also couples the nodes of
+  /// Builds the disks of `model` (which must have passed the loader's checks). A disk surface
+  /// node that starts inside a layer it contacts is moved onto the layer's articular face (the
+  /// disk then starts touching, stress-free; a tet that this inverts is an InputError naming it).
+  /// Each disk's density is its mass over its rest volume; its stiffness pattern also couples the nodes of
   /// each ligament attachment (fem::FemModelOptions::coupled_node_groups).
   /// @throws fem::InputError naming the disk for an invalid mesh or material.
   /// `gravity` false leaves the disks weightless (a scenario without gravity).

@@ -43,14 +43,31 @@ namespace internal {
 class DiskBlock;
 }
 
+/// How many Newton iterations a step takes.
+enum class NewtonMode {
+  /// Iterate to the tolerances (modified Newton: the matrix is kept while it converges).
+  kFull,
+  /// The paper's and ArtiSynth's linearised backward Euler: one Newton update per step from
+  /// (u_n, z_n, v_n) with a matrix formed afresh at that point; the step is accepted unless it
+  /// meets a non-finite value or an inverted element. First order like the full method, and free
+  /// of the convergence trouble of Newton on unilateral contact.
+  kLinearized,
+};
+
 struct BackwardEulerSettings {
   double step_s = 1e-3;              ///< h, the fixed step
+  NewtonMode newton = NewtonMode::kFull;
   double min_step_s = 1e-7;          ///< the smallest step a cut may reach
   double velocity_tolerance = 1e-9;  ///< Newton stops when ‖Δu‖∞ ≤ this + rel·‖u‖∞ (m/s, rad/s)
   double relative_tolerance = 1e-7;  ///< rel
   int max_iterations = 20;           ///< Newton iterations per step before the step is cut
   /// Disk nodes: Newton stops when every node's position update h‖Δv‖∞ is below this [m].
   double disk_position_tolerance_m = 1e-9;
+  /// ... or when every node's residual force ‖r_v‖∞/h is below this [N] (FEBio's residual
+  /// test): a disk between frictionless cartilage is nearly free to slide, and in that soft
+  /// direction a force error of 1e-4 N leaves its position uncertain by micrometres that no
+  /// tolerance on the update could, or need, resolve. (The joint loads are 1–100 N per node.)
+  double disk_force_tolerance_n = 1e-4;
 };
 
 struct BackwardEulerStats {
@@ -91,8 +108,13 @@ class BackwardEulerStepper {
   void initialize(const SimTK::State& state);
   /// Advances to `time_s` in steps of at most h (the last one may be shorter).
   void stepTo(double time_s);
+  /// While `frozen`, the rigid mobilities and Z states keep their values and only the disks move
+  /// (u held, activations held): the disk settle phase, in which the disks relax an initial
+  /// overlap with the cartilage between bones that stand still. Takes effect from the next step.
+  void setRigidFrozen(bool frozen);
   /// The current state, realized to Acceleration.
   const SimTK::State& getState() const { return state_; }
+  const BackwardEulerSettings& getSettings() const { return settings_; }
   /// Counters since the last initialize (steps, Newton iterations, Jacobians, cuts, realizations).
   const BackwardEulerStats& getStats() const { return stats_; }
   /// The accepted steps since the last call, in order (the caller drains them).
@@ -102,6 +124,8 @@ class BackwardEulerStepper {
   /// One step of size h from state_; false (state_ unchanged) when Newton fails.
   bool tryStep(double h);
   bool tryNewton(double h);
+  /// The linearised step (NewtonMode::kLinearized).
+  bool tryLinearizedStep(double h);
   /// The Newton iterate: rigid mobilities, Z states, disk node velocities, and its residuals.
   struct Iterate {
     SimTK::Vector u, z;
@@ -112,8 +136,9 @@ class BackwardEulerStepper {
   };
   /// Evaluates `it` (sets trial_ to it, realizes): its residuals r_u = u − u_n − h·u̇, r_z
   /// likewise and r_v (disk_block.h); its residual is +∞ when anything is non-finite or an
-  /// element inverted.
-  void calcResidual(double h, Iterate* it);
+  /// element inverted. Without `with_disks` only r_u and r_z are formed (the disk contacts are
+  /// still evaluated by the realization; the finite differences over u need no more).
+  void calcResidual(double h, Iterate* it, bool with_disks = true);
   /// Makes the (realized) trial the state at t_n + h.
   bool acceptTrial(int iterations);
   /// A step of h, cut into halves (recursively) while a part fails.
@@ -137,6 +162,7 @@ class BackwardEulerStepper {
   double jacobian_h_ = 0;       ///< the step the Jacobian was formed for
   bool jacobian_valid_ = false;
   bool trial_is_iterate_ = false; ///< trial_ is realized at the current Newton iterate
+  bool rigid_frozen_ = false;     ///< see setRigidFrozen
   std::unique_ptr<internal::DiskBlock> disk_block_;  ///< null without disks
   std::string last_failure_;    ///< why the last step failed (for the error past the floor)
   BackwardEulerStats stats_;

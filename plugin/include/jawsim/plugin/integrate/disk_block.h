@@ -60,9 +60,9 @@ class DiskBlock {
                 SimTK::State* trial) const;
   /// Evaluates the contacts of `trial` (realized to Velocity) and times it.
   void evaluateContacts(const SimTK::State& trial);
-  /// r_v per disk at the realized `trial`; returns max_d ‖M⁻¹ r_v‖∞ [m/s], the velocity-scaled
-  /// size comparable to the rigid residual, or +∞ for a non-finite value or an inverted element
-  /// (then getInvertedElement names it).
+  /// r_v per disk at the realized `trial`; returns Σ_d r_vᵀ M⁻¹ r_v [kg·m²/s²], the squared
+  /// kinetic-energy norm of the residual (comparable to the rigid r_uᵀ M_r r_u), or +∞ for a
+  /// non-finite value or an inverted element (then getInvertedElement names it).
   double calcResidual(const SimTK::State& state_n, const SimTK::State& trial, const std::vector<Eigen::VectorXd>& v,
                       double h, std::vector<Eigen::VectorXd>* r_v);
 
@@ -71,6 +71,8 @@ class DiskBlock {
   void beginMatrix(const SimTK::State& trial, double h, bool anticipate_contacts);
   /// Column j of B from `perturbed` (the iterate with u_j + du, realized to Velocity).
   void setBorderColumn(const SimTK::State& perturbed, int j, double du, double h);
+  /// Zeroes B and E (the rigid unknowns held fixed).
+  void clearBorder();
   /// Factorises every A and forms the Schur complement with the rigid block C = ∂r_u/∂u; false
   /// when an A is not positive definite or S is singular.
   bool endMatrix(const Eigen::MatrixXd& C);

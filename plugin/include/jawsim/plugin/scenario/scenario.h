@@ -32,8 +32,13 @@ enum class IntegratorType {
   kBackwardEuler,     ///< jawsim's coupled backward Euler (the default; the only one for FEM disks)
 };
 
+/// Backward Euler's iterations: "auto" (linearised for models with FEM disks, as the paper;
+/// full Newton for rigid models), or either one.
+enum class NewtonChoice { kAuto, kFull, kLinearized };
+
 struct IntegratorSettings {
   IntegratorType type = IntegratorType::kBackwardEuler;  ///< the default for every model (issue 4)
+  NewtonChoice newton = NewtonChoice::kAuto;             ///< backward Euler only
   double accuracy = 1e-4;  ///< relative accuracy of the error-controlled integrators, in (0, 1)
 };
 
@@ -81,6 +86,11 @@ struct InitialPose {
   /// the settled state.
   bool settle = false;
   double settle_time_s = 0;  ///< > 0 when settle is on, 0 otherwise
+  /// With FEM disks: before everything else, the disks relax for this long [s] between bones
+  /// held still (activations held too), so that a disk that starts overlapping its cartilage
+  /// (the lineage's right disk, 0.17 mm at 73 nodes) is pushed out quasi-statically instead of
+  /// kicking the jaw. 0 switches it off. Ignored without disks.
+  double disk_settle_time_s = 0.05;
   std::optional<MandibleOffset> mandible_offset;
 };
 
