@@ -136,6 +136,8 @@ class Advancer {
   virtual const SimTK::State& getState() const = 0;
   virtual long long getNumSteps() const = 0;
   virtual void addStatistics(output::JsonValue* summary) const = 0;
+  /// Appends the steps taken since the last call to `table` (steps.sto); nothing for Simbody's.
+  virtual void appendStepRecords(output::StoTable*) {}
 };
 
 class SimbodyAdvancer final : public Advancer {
@@ -179,6 +181,12 @@ class BackwardEulerAdvancer final : public Advancer {
   const SimTK::State& getState() const override { return stepper_.getState(); }
   long long getNumSteps() const override { return stepper_.getStats().steps; }
   void setRigidFrozen(bool frozen) { stepper_.setRigidFrozen(frozen); }
+  void appendStepRecords(output::StoTable* table) override {
+    for (const integrate::BackwardEulerStepRecord& r : stepper_.takeStepRecords()) {
+      table->appendRow(r.time_s, {r.step_s, static_cast<double>(r.newton_iterations),
+                                  static_cast<double>(r.contact_nodes)});
+    }
+  }
   void addStatistics(output::JsonValue* summary) const override {
     const integrate::BackwardEulerStats& stats = stepper_.getStats();
     summary->set("newton", stepper_.getSettings().newton == integrate::NewtonMode::kLinearized ? "linearized" : "full")
@@ -290,6 +298,9 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
   output::DiskFieldRecorder disk_fields(jaw, options.out_dir, options.write_files, kDiskFrameInterval_s);
   if (options.write_files && jaw.getDiskForces() != nullptr) std::filesystem::create_directories(options.out_dir);
 
+  output::StoTable step_table;  // steps.sto: one row per accepted backward-Euler step
+  step_table.name = "steps";
+  step_table.column_labels = {"step_s", "newton_iterations", "contact_nodes"};
   long long steps = 0;
   double integration_wall_s = 0;
   std::string failure;
@@ -341,6 +352,7 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
         const double t_sample =
             std::min(scenario.duration_s, static_cast<double>(k) / scenario.outputs.sampling_hz);
         advancer->stepTo(t_sample);
+        advancer->appendStepRecords(&step_table);
         const SimTK::State& s = advancer->getState();
         for (int i = 0; i < s.getNQ(); ++i) {
           if (!std::isfinite(s.getQ()[i])) {
@@ -383,6 +395,7 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
   if (options.write_files) {
     std::filesystem::create_directories(options.out_dir);
     recorder.writeTables(options.out_dir);
+    if (step_table.numRows() > 0) output::writeStoFile(options.out_dir / "steps.sto", step_table);
     output::writeJsonFile(options.out_dir / "summary.json", summary);
   }
   RunResult result;
