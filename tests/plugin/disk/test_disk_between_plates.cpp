@@ -21,6 +21,44 @@ std::shared_ptr<const jawsim::plugin::muscle::ExcitationSource> noExcitation() {
   return std::make_shared<jawsim::plugin::muscle::ConstantExcitation>(std::vector<double>{});
 }
 
+/// The disk alone (no plates, no ligaments, no gravity, no mass damping), floating.
+std::shared_ptr<const jawsim::plugin::model::JawModel> makeFreeDisk() {
+  jaw_test::DiskBetweenPlatesOptions options;
+  options.gap_m = 5e-3;             // the mandible's plate far above
+  options.rayleigh_mass_per_s = 0;  // mass-proportional damping would brake the disk
+  options.side_ligaments = false;   // anchored in the world
+  jawsim::plugin::model::JawModel model = jaw_test::makeDiskBetweenPlates(options);
+  model.disk_contacts.clear();
+  return std::make_shared<const jawsim::plugin::model::JawModel>(model);
+}
+
+jawsim::plugin::system::SystemOptions noGravity() {
+  jawsim::plugin::system::SystemOptions options;
+  options.gravity = false;
+  return options;
+}
+
+/// Sets the disk's node velocities to v + ω × x + (0, 0, squeeze·z) in `state`; returns them.
+Eigen::VectorXd setRigidAndSqueezingVelocity(const jawsim::plugin::disk::DiskForces& disks, const Eigen::Vector3d& v,
+                                             const Eigen::Vector3d& omega, double squeeze_per_s, SimTK::State* state) {
+  const Eigen::VectorXd& x0 = disks.getNodePositions(*state, 0);
+  Eigen::VectorXd velocities(x0.size());
+  for (int n = 0; n < x0.size() / 3; ++n) {
+    const Eigen::Vector3d x = x0.segment<3>(3 * n);
+    velocities.segment<3>(3 * n) = v + omega.cross(x) + Eigen::Vector3d(0, 0, squeeze_per_s * x.z());
+  }
+  disks.setNodeVelocities(*state, 0, velocities);
+  return velocities;
+}
+
+/// Σ m_i v_i [kg·m/s] of the disk's lumped masses.
+Eigen::Vector3d calcMomentum(const jawsim::plugin::disk::DiskForces& disks, const Eigen::VectorXd& velocities) {
+  const Eigen::VectorXd& mass = disks.getDiskSet().getDisks()[0].fem->getLumpedMass();
+  Eigen::Vector3d p = Eigen::Vector3d::Zero();
+  for (int n = 0; n < mass.size(); ++n) p += mass[n] * velocities.segment<3>(3 * n);
+  return p;
+}
+
 TEST(DiskBetweenPlates, TheMandiblesWeightIsCarriedEquallyThroughBothFaces) {
   auto model = std::make_shared<const jawsim::plugin::model::JawModel>(jaw_test::makeDiskBetweenPlates());
   JawSystem jaw(model, noExcitation());
@@ -55,47 +93,23 @@ TEST(DiskBetweenPlates, TheMandiblesWeightIsCarriedEquallyThroughBothFaces) {
 }
 
 TEST(DiskBetweenPlates, AFreeFloatingDiskConservesItsLinearMomentum) {
-  jaw_test::DiskBetweenPlatesOptions options;
-  options.gap_m = 5e-3;             // the mandible's plate far above: no contact
-  options.rayleigh_mass_per_s = 0;  // mass-proportional damping would brake the disk
-  options.side_ligaments = false;   // anchored in the world
-  jawsim::plugin::model::JawModel free_model = jaw_test::makeDiskBetweenPlates(options);
-  free_model.disk_contacts.clear();
-  auto model = std::make_shared<const jawsim::plugin::model::JawModel>(free_model);
-  jawsim::plugin::system::SystemOptions no_gravity;
-  no_gravity.gravity = false;
-  JawSystem jaw(model, noExcitation(), no_gravity);
+  JawSystem jaw(makeFreeDisk(), noExcitation(), noGravity());
   const jawsim::plugin::disk::DiskForces& disks = *jaw.getDiskForces();
   SimTK::State state = jaw.makeInitialState();
-  // A translating, spinning and squeezing initial velocity field.
   const Eigen::VectorXd x0 = disks.getNodePositions(state, 0);
-  Eigen::VectorXd v(x0.size());
-  const Eigen::Vector3d velocity(0.01, -0.02, 0.005), spin(0.3, -0.1, 0.2);
-  for (int n = 0; n < x0.size() / 3; ++n) {
-    const Eigen::Vector3d x = x0.segment<3>(3 * n);
-    v.segment<3>(3 * n) = velocity + spin.cross(x) + Eigen::Vector3d(0, 0, -0.5 * x.z());
-  }
-  disks.setNodeVelocities(state, 0, v);
-  const Eigen::VectorXd& mass = disks.getDiskSet().getDisks()[0].fem->getLumpedMass();
-  const auto momentum = [&](const Eigen::VectorXd& velocities) {
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    for (int n = 0; n < mass.size(); ++n) p += mass[n] * velocities.segment<3>(3 * n);
-    return p;
-  };
-  const Eigen::Vector3d p0 = momentum(v);
+  const Eigen::VectorXd v =
+      setRigidAndSqueezingVelocity(disks, Eigen::Vector3d(0.01, -0.02, 0.005), Eigen::Vector3d(0.3, -0.1, 0.2), -0.5, &state);
+  const Eigen::Vector3d p0 = calcMomentum(disks, v);
   BackwardEulerStepper stepper(jaw.getSystem(), BackwardEulerSettings{}, &disks);
   stepper.initialize(state);
   stepper.stepTo(0.05);
-  const Eigen::VectorXd& v_end = disks.getNodeVelocities(stepper.getState(), 0);
-  EXPECT_LT((momentum(v_end) - p0).norm(), 1e-9 * p0.norm());
+  EXPECT_LT((calcMomentum(disks, disks.getNodeVelocities(stepper.getState(), 0)) - p0).norm(), 1e-9 * p0.norm());
   // The disk moved as a whole: its centre of mass travelled p/m · t.
+  const Eigen::VectorXd& mass = disks.getDiskSet().getDisks()[0].fem->getLumpedMass();
   const Eigen::VectorXd& x_end = disks.getNodePositions(stepper.getState(), 0);
-  Eigen::Vector3d c0 = Eigen::Vector3d::Zero(), c1 = Eigen::Vector3d::Zero();
-  for (int n = 0; n < mass.size(); ++n) {
-    c0 += mass[n] * x0.segment<3>(3 * n);
-    c1 += mass[n] * x_end.segment<3>(3 * n);
-  }
-  EXPECT_LT(((c1 - c0) - p0 * 0.05).norm() / mass.sum(), 1e-9);
+  Eigen::Vector3d travel = Eigen::Vector3d::Zero();
+  for (int n = 0; n < mass.size(); ++n) travel += mass[n] * (x_end - x0).segment<3>(3 * n);
+  EXPECT_LT((travel - p0 * 0.05).norm() / mass.sum(), 1e-9);
 }
 
 }  // namespace
@@ -105,31 +119,11 @@ namespace {
 // The linearised step (one Newton update per step) conserves the free disk's momentum too: the
 // internal forces and their tangent sum to zero over the nodes, so any linear update does.
 TEST(DiskBetweenPlates, LinearizedStepsTakeOneUpdateAndConserveMomentum) {
-  jaw_test::DiskBetweenPlatesOptions options;
-  options.gap_m = 5e-3;
-  options.rayleigh_mass_per_s = 0;
-  options.side_ligaments = false;
-  jawsim::plugin::model::JawModel free_model = jaw_test::makeDiskBetweenPlates(options);
-  free_model.disk_contacts.clear();
-  auto model = std::make_shared<const jawsim::plugin::model::JawModel>(free_model);
-  jawsim::plugin::system::SystemOptions no_gravity;
-  no_gravity.gravity = false;
-  JawSystem jaw(model, noExcitation(), no_gravity);
+  JawSystem jaw(makeFreeDisk(), noExcitation(), noGravity());
   const jawsim::plugin::disk::DiskForces& disks = *jaw.getDiskForces();
   SimTK::State state = jaw.makeInitialState();
-  const Eigen::VectorXd x0 = disks.getNodePositions(state, 0);
-  Eigen::VectorXd v(x0.size());
-  for (int n = 0; n < x0.size() / 3; ++n) {
-    const Eigen::Vector3d x = x0.segment<3>(3 * n);
-    v.segment<3>(3 * n) = Eigen::Vector3d(0.01, 0, 0) + Eigen::Vector3d(0, 0, 0.2).cross(x) + Eigen::Vector3d(0, 0, -0.1 * x.z());
-  }
-  disks.setNodeVelocities(state, 0, v);
-  const Eigen::VectorXd& mass = disks.getDiskSet().getDisks()[0].fem->getLumpedMass();
-  const auto momentum = [&](const Eigen::VectorXd& velocities) {
-    Eigen::Vector3d p = Eigen::Vector3d::Zero();
-    for (int n = 0; n < mass.size(); ++n) p += mass[n] * velocities.segment<3>(3 * n);
-    return p;
-  };
+  const Eigen::VectorXd v =
+      setRigidAndSqueezingVelocity(disks, Eigen::Vector3d(0.01, 0, 0), Eigen::Vector3d(0, 0, 0.2), -0.1, &state);
   BackwardEulerSettings settings;
   settings.newton = jawsim::plugin::integrate::NewtonMode::kLinearized;
   BackwardEulerStepper stepper(jaw.getSystem(), settings, &disks);
@@ -138,7 +132,8 @@ TEST(DiskBetweenPlates, LinearizedStepsTakeOneUpdateAndConserveMomentum) {
   EXPECT_EQ(stepper.getStats().step_cuts, 0);
   EXPECT_EQ(stepper.getStats().newton_iterations, stepper.getStats().steps);
   EXPECT_EQ(stepper.getStats().steps, 20);
-  EXPECT_LT((momentum(disks.getNodeVelocities(stepper.getState(), 0)) - momentum(v)).norm(), 1e-9 * momentum(v).norm());
+  EXPECT_LT((calcMomentum(disks, disks.getNodeVelocities(stepper.getState(), 0)) - calcMomentum(disks, v)).norm(),
+            1e-9 * calcMomentum(disks, v).norm());
 }
 
 TEST(DiskBetweenPlates, AnInitialOverlapIsMovedOutOfTheLayerAndTheFrozenBonesStayPut) {

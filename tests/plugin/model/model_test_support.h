@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <initializer_list>
 #include <string>
 
 namespace jawsim::plugin::model::test {
@@ -50,6 +51,18 @@ inline int lineOf(const std::string& text, const std::string& needle) {
   int line = 1;
   for (std::size_t i = 0; i < at; ++i) line += text[i] == '\n';
   return line;
+}
+
+/// Expects `message` to contain each of `parts`.
+inline void expectContains(const std::string& message, std::initializer_list<std::string> parts) {
+  for (const std::string& part : parts) {
+    EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' missing in: " << message;
+  }
+}
+
+/// "file:line " of the first line of `text` that contains `needle` (a message's location).
+inline std::string at(const std::string& file, const std::string& text, const std::string& needle) {
+  return file + ":" + std::to_string(lineOf(text, needle)) + " ";
 }
 
 /// Replaces the first occurrence of `from` (which must occur) by `to`.

@@ -154,15 +154,8 @@ std::string loadError(const std::string& text) {
   return "";
 }
 
-void expectContains(const std::string& message, std::initializer_list<std::string> parts) {
-  for (const std::string& part : parts) {
-    EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' missing in: " << message;
-  }
-}
 
-std::string at(const std::string& text, const std::string& needle) {
-  return "bad_disk.urdf:" + std::to_string(test::lineOf(text, needle)) + " ";
-}
+std::string at(const std::string& text, const std::string& needle) { return test::at("bad_disk.urdf", text, needle); }
 
 class DiskElements : public ::testing::Test {
  protected:
@@ -314,18 +307,18 @@ TEST_F(DiskElements, ASurfaceIsMeshedByTetgenKeepingItsVertices) {
 
 TEST_F(DiskElements, AnAttachmentIndexOutsideTheDiskMesh) {
   const std::string text = test::replaced(diskModel(), "nodes=\"0 1 2\"", "nodes=\"0 1 75\"");
-  expectContains(loadError(text), {at(text, "nodes=\"0 1 75\"") + "<attachment>", "node index 75 is outside the disk mesh",
+  test::expectContains(loadError(text), {at(text, "nodes=\"0 1 75\"") + "<attachment>", "node index 75 is outside the disk mesh",
                                    "75 nodes", "Fix: give 0-based indices"});
   test::writeText("attach_top.txt", "20\n-1\n");
-  expectContains(loadError(diskModel()),
+  test::expectContains(loadError(diskModel()),
                  {"attach_top.txt:2", "node index -1 is outside the disk mesh", "<attachment>"});
 }
 
 TEST_F(DiskElements, AttachmentWeightsThatDoNotSumToOne) {
   const std::string text = test::replaced(diskModel(), "weights=\"0.2 0.3 0.5\"", "weights=\"0.2 0.3 0.6\"");
-  expectContains(loadError(text), {at(text, "weights=\"0.2 0.3 0.6\"") + "<attachment>"});
+  test::expectContains(loadError(text), {at(text, "weights=\"0.2 0.3 0.6\"") + "<attachment>"});
   const std::string short_list = test::replaced(diskModel(), "weights=\"0.2 0.3 0.5\"", "weights=\"0.5 0.5\"");
-  expectContains(loadError(short_list), {at(short_list, "weights=\"0.5 0.5\"") + "<attachment>"});
+  test::expectContains(loadError(short_list), {at(short_list, "weights=\"0.5 0.5\"") + "<attachment>"});
 }
 
 TEST_F(DiskElements, AShellCartilageThatIsNotClosed) {
@@ -333,14 +326,14 @@ TEST_F(DiskElements, AShellCartilageThatIsNotClosed) {
   shell.triangles.conservativeResize(3, 11);
   fem::writeSurfaceMesh(shell, (test::scratchFolder() / "mandible_shell.obj").string());
   const std::string text = diskModel();
-  expectContains(loadError(text), {at(text, "<cartilage name=\"condyle\"") + "<cartilage name='condyle'>",
+  test::expectContains(loadError(text), {at(text, "<cartilage name=\"condyle\"") + "<cartilage name='condyle'>",
                                    "mandible_shell.obj", "kind=\"shell\" needs a closed layer"});
 }
 
 TEST_F(DiskElements, ADiskStartingDeeperThanTheLayerThickness) {
   writeMeshes(0.5, -0.1);  // the fossa's surface 0.5 mm below the disk's top: d = 0.5 mm ≥ h = 0.45 mm
   const std::string text = diskModel();
-  expectContains(loadError(text), {at(text, "<disk_contact name=\"disk_fossa\"") + "<disk_contact name='disk_fossa'>",
+  test::expectContains(loadError(text), {at(text, "<disk_contact name=\"disk_fossa\"") + "<disk_contact name='disk_fossa'>",
                                    "<cartilage name='fossa'>", "h = 0.45 mm", "Fix: move the disk or the layer apart"});
 }
 
@@ -369,7 +362,7 @@ TEST_F(DiskElements, NonPositiveAndNonFiniteParameters) {
   };
   for (const auto& c : cases) {
     const std::string text = test::replaced(good, c.from, c.to);
-    expectContains(loadError(text), {at(text, c.element.empty() ? c.to : c.element), c.attribute});
+    test::expectContains(loadError(text), {at(text, c.element.empty() ? c.to : c.element), c.attribute});
   }
 }
 
@@ -378,15 +371,15 @@ TEST_F(DiskElements, MissingMeshesAndFiles) {
                                  {"mesh=\"skull_articular.obj\"", "mesh=\"no_fossa.obj\""},
                                  {"nodes_file=\"attach_top.txt\"", "nodes_file=\"no_attach.txt\""}}) {
     const std::string text = test::replaced(diskModel(), from, to);
-    expectContains(loadError(text), {at(text, to), "which is not found", "relative to the URDF file's folder"});
+    test::expectContains(loadError(text), {at(text, to), "which is not found", "relative to the URDF file's folder"});
   }
   const std::string both = test::replaced(diskModel(), "mesh=\"disk_box.vtu\"", "mesh=\"disk_box.vtu\" surface=\"x.obj\"");
-  expectContains(loadError(both), {"gives both mesh and surface"});
+  test::expectContains(loadError(both), {"gives both mesh and surface"});
   const std::string neither = test::replaced(diskModel(), "mesh=\"disk_box.vtu\"", "");
-  expectContains(loadError(neither), {"gives neither mesh nor surface"});
+  test::expectContains(loadError(neither), {"gives neither mesh nor surface"});
   const std::string meshing =
       test::replaced(diskModel(), "mesh=\"disk_box.vtu\"", "mesh=\"disk_box.vtu\" max_edge_length=\"1\"");
-  expectContains(loadError(meshing), {"'max_edge_length' is a meshing option"});
+  test::expectContains(loadError(meshing), {"'max_edge_length' is a meshing option"});
 }
 
 TEST_F(DiskElements, UnknownDiskCartilageAndBodyNames) {
@@ -405,7 +398,7 @@ TEST_F(DiskElements, UnknownDiskCartilageAndBodyNames) {
   };
   for (const auto& c : cases) {
     const std::string text = test::replaced(diskModel(), c.from, c.to);
-    expectContains(loadError(text), {at(text, c.to), c.message});
+    test::expectContains(loadError(text), {at(text, c.to), c.message});
   }
 }
 
@@ -414,26 +407,26 @@ TEST_F(DiskElements, AnInvertedTetIsNamedWithTheFileAndElement) {
   std::swap(mesh.tets(0, 7), mesh.tets(1, 7));
   fem::writeTetMesh(mesh, (test::scratchFolder() / "disk_box.vtu").string());
   const std::string text = diskModel();
-  expectContains(loadError(text),
+  test::expectContains(loadError(text),
                  {at(text, "<disk name=\"disk_left\"") + "<disk name='disk_left'>", "disk_box.vtu", "tet 7", "inverted"});
 }
 
 TEST_F(DiskElements, AShellThatNoContactUsesAndDuplicateContacts) {
   const std::string unused =
       test::replaced(diskModel(), "<disk_contact name=\"disk_condyle\" disk=\"disk_left\" cartilage=\"condyle\" area=\"shared\"/>", "");
-  expectContains(loadError(unused), {"<cartilage name='condyle'>", "no <disk_contact> uses"});
+  test::expectContains(loadError(unused), {"<cartilage name='condyle'>", "no <disk_contact> uses"});
   const std::string twice = test::replaced(diskModel(), "cartilage=\"condyle\" area=\"shared\"", "cartilage=\"fossa\"");
-  expectContains(loadError(twice), {"<disk_contact name='disk_condyle'>", "already in contact ('disk_fossa')"});
+  test::expectContains(loadError(twice), {"<disk_contact name='disk_condyle'>", "already in contact ('disk_fossa')"});
 }
 
 TEST_F(DiskElements, SlackAndRestLengthAreExclusive) {
   const std::string both = test::replaced(diskModel(), "disk=\"disk_left\" slack=\"1\"", "disk=\"disk_left\" slack=\"1\" rest_length=\"3\"");
-  expectContains(loadError(both), {"gives both slack and rest_length"});
+  test::expectContains(loadError(both), {"gives both slack and rest_length"});
   const std::string neither = test::replaced(diskModel(), "disk=\"disk_left\" slack=\"1\"", "disk=\"disk_left\"");
-  expectContains(loadError(neither), {"gives neither slack nor rest_length"});
+  test::expectContains(loadError(neither), {"gives neither slack nor rest_length"});
   const std::string straight_unwrapped =
       test::replaced(diskModel(), "disk=\"disk_left\" slack=\"1\"", "disk=\"disk_left\" slack=\"1\" initial_length=\"straight\"");
-  expectContains(loadError(straight_unwrapped), {"no wrap cylinder"});
+  test::expectContains(loadError(straight_unwrapped), {"no wrap cylinder"});
 }
 
 TEST_F(DiskElements, TheValidateCommandNamesABadAttachment) {
@@ -446,7 +439,7 @@ TEST_F(DiskElements, TheValidateCommandNamesABadAttachment) {
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
   const std::string message = test::readText(output);
-  expectContains(message, {"cli_bad_disk.urdf:" + std::to_string(test::lineOf(text, "nodes=\"0 1 500\"")),
+  test::expectContains(message, {"cli_bad_disk.urdf:" + std::to_string(test::lineOf(text, "nodes=\"0 1 500\"")),
                            "node index 500 is outside the disk mesh"});
 }
 

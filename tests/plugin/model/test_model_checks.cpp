@@ -35,16 +35,8 @@ std::string loadError(const std::string& text, bool strict = false, const std::s
   return "";
 }
 
-/// Expects `message` to contain each of `parts`.
-void expectContains(const std::string& message, std::initializer_list<std::string> parts) {
-  for (const std::string& part : parts) {
-    EXPECT_NE(message.find(part), std::string::npos) << "'" << part << "' missing in: " << message;
-  }
-}
 
-std::string at(const std::string& text, const std::string& needle) {
-  return "bad.urdf:" + std::to_string(test::lineOf(text, needle)) + " ";
-}
+std::string at(const std::string& text, const std::string& needle) { return test::at("bad.urdf", text, needle); }
 
 TEST(ModelChecks, TheGoodModelLoadsWithoutWarnings) {
   LoadReport report;
@@ -55,7 +47,7 @@ TEST(ModelChecks, TheGoodModelLoadsWithoutWarnings) {
 
 TEST(ModelChecks, UnknownBody) {
   const std::string text = test::replaced(goodText(), "<insertion body=\"mandible\"", "<insertion body=\"jaw\"");
-  expectContains(loadError(text), {at(text, "<insertion body=\"jaw\"") + "<insertion>", "unknown body 'jaw'",
+  test::expectContains(loadError(text), {at(text, "<insertion body=\"jaw\"") + "<insertion>", "unknown body 'jaw'",
                                    "Fix: name one of the URDF links: skull, mandible, hyoid"});
 }
 
@@ -65,7 +57,7 @@ TEST(ModelChecks, OriginEqualsInsertion) {
   const std::string text = test::replaced(goodText(), "<origin body=\"skull\" point=\"50 -40 20\"/>",
                                           "<origin body=\"mandible\" point=\"45 -35 -40\"/>");
   const std::string message = loadError(text);
-  expectContains(message, {at(text, "<muscle name=\"m1\"") + "<muscle name='m1'>", "coincide at the initial pose",
+  test::expectContains(message, {at(text, "<muscle name=\"m1\"") + "<muscle name='m1'>", "coincide at the initial pose",
                            "Fix: move the origin or the insertion"});
   // Points on different bodies that meet only through a joint's pose: the hyoid's origin is
   // at (0, −20, −80) mm in the skull.
@@ -73,18 +65,18 @@ TEST(ModelChecks, OriginEqualsInsertion) {
       test::replaced(test::replaced(goodText(), "<origin body=\"hyoid\" point=\"10 0 0\"/>",
                                     "<origin body=\"hyoid\" point=\"0 0 0\"/>"),
                      "<insertion body=\"mandible\" point=\"10 -60 -20\"/>", "<insertion body=\"skull\" point=\"0 -20 -80\"/>");
-  expectContains(loadError(through_joint), {"<muscle name='m2'>", "coincide at the initial pose"});
+  test::expectContains(loadError(through_joint), {"<muscle name='m2'>", "coincide at the initial pose"});
 }
 
 TEST(ModelChecks, NegativeAndNonFiniteMaxForce) {
   const std::string good = goodText();
   const std::string negative = test::replaced(good, "max_force_N=\"190.4\"", "max_force_N=\"-5\"");
-  expectContains(loadError(negative), {at(negative, "<muscle name=\"m1\"") + "<muscle name='m1'>",
+  test::expectContains(loadError(negative), {at(negative, "<muscle name=\"m1\"") + "<muscle name='m1'>",
                                        "'max_force_N' is -5; it must be greater than 0", "Fix: give a positive"});
   for (const char* bad : {"nan", "NaN", "inf", "1e999", "12N", ""}) {
     const std::string text = test::replaced(good, "max_force_N=\"190.4\"", std::string("max_force_N=\"") + bad + "\"");
     const std::string message = loadError(text);
-    expectContains(message, {"<muscle name='m1'>", "max_force_N"});
+    test::expectContains(message, {"<muscle name='m1'>", "max_force_N"});
   }
 }
 
@@ -117,7 +109,7 @@ TEST(ModelChecks, ParametersOutOfRange) {
   for (const Case& c : cases) {
     SCOPED_TRACE(c.to);
     const std::string text = test::replaced(goodText(), c.from, c.to);
-    expectContains(loadError(text), {c.element, c.expected, "Fix:"});
+    test::expectContains(loadError(text), {c.element, c.expected, "Fix:"});
   }
 }
 
@@ -127,24 +119,24 @@ TEST(ModelChecks, MalformedVectors) {
     SCOPED_TRACE(bad);
     const std::string text = test::replaced(good, "<marker name=\"upper\" body=\"skull\" point=\"0 -90 -4\"",
                                             std::string("<marker name=\"upper\" body=\"skull\" point=\"") + bad + "\"");
-    expectContains(loadError(text), {at(text, "<marker name=\"upper\"") + "<marker name='upper'>",
+    test::expectContains(loadError(text), {at(text, "<marker name=\"upper\"") + "<marker name='upper'>",
                                      "not three finite numbers", "Fix: write three plain numbers"});
   }
   // In the URDF part too, before urdfdom sees it.
   const std::string joint = test::replaced(good, "xyz=\"0.001 -0.002 -0.01\"", "xyz=\"0.001 -0.002\"");
-  expectContains(loadError(joint), {at(joint, "xyz=\"0.001 -0.002\"") + "<origin>", "not 3 finite numbers"});
+  test::expectContains(loadError(joint), {at(joint, "xyz=\"0.001 -0.002\"") + "<origin>", "not 3 finite numbers"});
   const std::string mass = test::replaced(good, "<mass value=\"0.2\"/>", "<mass value=\"nan\"/>");
-  expectContains(loadError(mass), {at(mass, "value=\"nan\"") + "<mass>", "not a finite number"});
+  test::expectContains(loadError(mass), {at(mass, "value=\"nan\"") + "<mass>", "not a finite number"});
 }
 
 TEST(ModelChecks, MissingMeshFiles) {
   const std::string surface = test::replaced(goodText(), kMesh, "no_such_fossa.obj");
-  expectContains(loadError(surface), {at(surface, "no_such_fossa.obj") + "<articular_surface>",
+  test::expectContains(loadError(surface), {at(surface, "no_such_fossa.obj") + "<articular_surface>",
                                       "'no_such_fossa.obj', which is not found", "relative to the URDF file"});
   const std::string visual =
       test::replaced(goodText(), "<link name=\"hyoid\">",
                      "<link name=\"hyoid\">\n    <visual><geometry><mesh filename=\"meshes/hyoid.stl\"/></geometry></visual>");
-  expectContains(loadError(visual), {at(visual, "<link name=\"hyoid\">") + "<link name='hyoid'>",
+  test::expectContains(loadError(visual), {at(visual, "<link name=\"hyoid\">") + "<link name='hyoid'>",
                                      "mesh file 'meshes/hyoid.stl' not found", "Fix: put the mesh there"});
 }
 
@@ -152,22 +144,22 @@ TEST(ModelChecks, InertiaMustBePhysical) {
   const std::string good = goodText();
   const std::string where = at(good, "<link name=\"mandible\">") + "<link name='mandible'>";
   // Not positive definite (a negative moment).
-  expectContains(loadError(test::replaced(good, "ixx=\"2e-4\"", "ixx=\"-2e-4\"")),
+  test::expectContains(loadError(test::replaced(good, "ixx=\"2e-4\"", "ixx=\"-2e-4\"")),
                  {where, "not positive definite", "Fix: give ixx"});
   // Positive definite but no rigid body: 1.2e-4 + 1.5e-4 < 4e-4.
-  expectContains(loadError(test::replaced(good, "ixx=\"2e-4\"", "ixx=\"4e-4\"")),
+  test::expectContains(loadError(test::replaced(good, "ixx=\"2e-4\"", "ixx=\"4e-4\"")),
                  {where, "triangle inequality"});
   // A floating body needs mass.
-  expectContains(loadError(test::replaced(good, "<mass value=\"0.2\"/>", "<mass value=\"0\"/>")),
+  test::expectContains(loadError(test::replaced(good, "<mass value=\"0.2\"/>", "<mass value=\"0\"/>")),
                  {where, "needs a mass > 0"});
   // The fixed hyoid may be a point mass (zero inertia) but not a negative-inertia one.
   EXPECT_NO_THROW(loadJawModel(test::writeText("hyoid_point.urdf",
                                                test::replaced(good, "ixx=\"1e-6\" ixy=\"0\" ixz=\"0\" iyy=\"1e-6\" iyz=\"0\" izz=\"1e-6\"",
                                                               "ixx=\"0\" ixy=\"0\" ixz=\"0\" iyy=\"0\" iyz=\"0\" izz=\"0\"")),
                                {}));
-  expectContains(loadError(test::replaced(good, "ixx=\"1e-6\"", "ixx=\"-1e-6\"")),
+  test::expectContains(loadError(test::replaced(good, "ixx=\"1e-6\"", "ixx=\"-1e-6\"")),
                  {"<link name='hyoid'>", "not positive semidefinite"});
-  expectContains(loadError(test::replaced(good, "<origin xyz=\"0.001 -0.05 -0.03\" rpy=\"0 0 0\"/>",
+  test::expectContains(loadError(test::replaced(good, "<origin xyz=\"0.001 -0.05 -0.03\" rpy=\"0 0 0\"/>",
                                           "<origin xyz=\"0.001 -0.05 -0.03\" rpy=\"0 0.1 0\"/>")),
                  {where, "rpy> is not zero"});
 }
@@ -175,15 +167,15 @@ TEST(ModelChecks, InertiaMustBePhysical) {
 TEST(ModelChecks, JointTreeProblems) {
   const std::string good = goodText();
   const std::string revolute = test::replaced(good, "type=\"fixed\"", "type=\"revolute\"");
-  expectContains(loadError(revolute), {at(revolute, "type=\"revolute\"") + "<joint name='hyoid_joint'>",
+  test::expectContains(loadError(revolute), {at(revolute, "type=\"revolute\"") + "<joint name='hyoid_joint'>",
                                        "joint type 'revolute' is not supported", "type=\"floating\""});
   const std::string self_joint = test::replaced(good, "<parent link=\"skull\"/>\n    <child link=\"hyoid\"/>",
                                                "<parent link=\"mandible\"/>\n    <child link=\"mandible\"/>");
-  expectContains(loadError(self_joint), {"<joint name='hyoid_joint'>", "connects a link to itself"});
+  test::expectContains(loadError(self_joint), {"<joint name='hyoid_joint'>", "connects a link to itself"});
   const std::string orphan = test::replaced(good, "<link name=\"skull\"/>", "<link name=\"skull\"/>\n  <link name=\"loose\"/>");
-  expectContains(loadError(orphan), {"more than one root link", "skull, loose", "Fix: make the skull the only root"});
+  test::expectContains(loadError(orphan), {"more than one root link", "skull, loose", "Fix: make the skull the only root"});
   const std::string no_float = test::replaced(good, "type=\"floating\"", "type=\"fixed\"");
-  expectContains(loadError(no_float), {"<robot name='handcrafted'>", "no link has a floating joint"});
+  test::expectContains(loadError(no_float), {"<robot name='handcrafted'>", "no link has a floating joint"});
   // A free hyoid: floating on the mandible or on the root (then the mandible is the link named
   // "mandible"); several floating bodies none of which is named so are refused.
   const std::string free_hyoid = test::replaced(
@@ -197,29 +189,29 @@ TEST(ModelChecks, JointTreeProblems) {
   EXPECT_EQ(loadJawModel(test::writeText("two_floating.urdf", two_floating), {})->mandible, 1);
   const std::string unnamed = test::replaced(test::replaced(two_floating, "link=\"mandible\"", "link=\"jaw\""),
                                              "<link name=\"mandible\">", "<link name=\"jaw\">");
-  expectContains(loadError(unnamed), {"several links float on the root (jaw, hyoid)", "name its link 'mandible'"});
+  test::expectContains(loadError(unnamed), {"several links float on the root (jaw, hyoid)", "name its link 'mandible'"});
   const std::string unknown_link = test::replaced(good, "<child link=\"hyoid\"/>", "<child link=\"tongue\"/>");
-  expectContains(loadError(unknown_link), {"<joint name='hyoid_joint'>", "unknown link 'tongue'"});
+  test::expectContains(loadError(unknown_link), {"<joint name='hyoid_joint'>", "unknown link 'tongue'"});
   const std::string duplicate_link = test::replaced(good, "<link name=\"hyoid\">", "<link name=\"mandible\">");
-  expectContains(loadError(duplicate_link), {"a second link named 'mandible'"});
+  test::expectContains(loadError(duplicate_link), {"a second link named 'mandible'"});
 }
 
 TEST(ModelChecks, DuplicateNamesAndMissingParts) {
   const std::string good = goodText();
   const std::string duplicate = test::replaced(good, "<muscle name=\"m3\"", "<muscle name=\"m1\"");
-  expectContains(loadError(duplicate), {"a second <muscle> named 'm1'", "unique name"});
+  test::expectContains(loadError(duplicate), {"a second <muscle> named 'm1'", "unique name"});
   const std::string no_insertion =
       test::replaced(good, "<insertion body=\"mandible\" point=\"10 -60 -20\"/>", "");
-  expectContains(loadError(no_insertion), {"<muscle name='m2'>", "has no <insertion> child"});
+  test::expectContains(loadError(no_insertion), {"<muscle name='m2'>", "has no <insertion> child"});
   const std::string one_point =
       test::replaced(good, "<point body=\"mandible\" point=\"-40 -10 -20\"/>", "");
-  expectContains(loadError(one_point), {"<ligament name='lig_given'>", "a ligament needs at least 2"});
+  test::expectContains(loadError(one_point), {"<ligament name='lig_given'>", "a ligament needs at least 2"});
   const std::string marker = test::replaced(good, "<interincisal upper=\"upper\"", "<interincisal upper=\"top\"");
-  expectContains(loadError(marker), {"<interincisal>", "unknown marker 'top'", "<marker name=\"top\""});
+  test::expectContains(loadError(marker), {"<interincisal>", "unknown marker 'top'", "<marker name=\"top\""});
   const std::string second_jawsim = test::replaced(good, "</robot>", "<jawsim version=\"1\"/>\n</robot>");
-  expectContains(loadError(second_jawsim), {"a second <jawsim> element"});
-  expectContains(loadError("<robot name=\"x\"><link name=\"a\"/>"), {"bad.urdf:1", "XML syntax error"});
-  expectContains(loadError("<model/>"), {"expected <robot>"});
+  test::expectContains(loadError(second_jawsim), {"a second <jawsim> element"});
+  test::expectContains(loadError("<robot name=\"x\"><link name=\"a\"/>"), {"bad.urdf:1", "XML syntax error"});
+  test::expectContains(loadError("<model/>"), {"expected <robot>"});
 }
 
 TEST(ModelChecks, UnknownExtensionPartsWarnOrFailWhenStrict) {
@@ -233,15 +225,15 @@ TEST(ModelChecks, UnknownExtensionPartsWarnOrFailWhenStrict) {
   ASSERT_EQ(report.warnings.size(), 2u);
   // Document order is not guaranteed across kinds; find each.
   const std::string all = report.warnings[0] + "\n" + report.warnings[1];
-  expectContains(all, {"unknown.urdf:" + std::to_string(test::lineOf(text, "<meniscus ")) + " <meniscus name='left'>",
+  test::expectContains(all, {"unknown.urdf:" + std::to_string(test::lineOf(text, "<meniscus ")) + " <meniscus name='left'>",
                        "unknown element <meniscus> inside <jawsim>",
                        "unknown.urdf:" + std::to_string(test::lineOf(text, "<muscle name=\"m2\"")) +
                            " <muscle name='m2'>: unknown attribute 'max_length'"});
 
-  expectContains(loadError(text, true), {"unknown", "Fix: remove it or correct its spelling"});
+  test::expectContains(loadError(text, true), {"unknown", "Fix: remove it or correct its spelling"});
   // Without the unknown element, strict still refuses the thelen muscle's peck attribute.
   const std::string attribute_only = test::replaced(goodText(), "fl_shape=\"0.5\"", "fl_shape=\"0.5\" max_length=\"70\"");
-  expectContains(loadError(attribute_only, true),
+  test::expectContains(loadError(attribute_only, true),
                  {"<muscle name='m2'>", "unknown attribute 'max_length'", "fl_shape", "passive_shape"});
 }
 
@@ -251,7 +243,7 @@ TEST(ModelChecks, FlippedArticularSurfaceWarns) {
   LoadReport report;
   loadJawModel(path, {}, &report);
   ASSERT_EQ(report.warnings.size(), 1u);
-  expectContains(report.warnings[0], {"<articular_surface>", "faces away", "reverse"});
+  test::expectContains(report.warnings[0], {"<articular_surface>", "faces away", "reverse"});
 }
 
 }  // namespace
