@@ -5,8 +5,8 @@
 <scenario version="1" name="clench">
   <description>Maximal clench, rigid TMJ, converted anatomical model</description>
   <model file="../build/models/fem_jaw/fem_jaw_rigid.urdf"/>
-  <!-- The FEM-disk model fem_jaw.urdf loads, but its coupled run does not yet get past the
-       right disk's initial 0.17 mm overlap with its condylar cartilage (issue 4 is open). -->
+  <!-- On the FEM-disk model fem_jaw.urdf this task does not yet run to its end (issue 4 is
+       open: in clenching a tet of the left disk collapses at t = 0.05 s). -->
   <time duration_s="0.5" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>

@@ -7,10 +7,10 @@
      The converted lineage model already has its hyoid shifted by (0, +7, -7) mm, as the paper's
      opening task requires. -->
 <scenario version="1" name="open">
-  <description>Maximum opening, rigid TMJ, converted anatomical model</description>
-  <model file="../build/models/fem_jaw/fem_jaw_rigid.urdf"/>
-  <!-- The FEM-disk model fem_jaw.urdf loads, but its coupled run does not yet get past the
-       right disk's initial 0.17 mm overlap with its condylar cartilage (issue 4 is open). -->
+  <description>Maximum opening, FEM disks, converted anatomical model</description>
+  <model file="../build/models/fem_jaw/fem_jaw.urdf"/>
+  <!-- The paper's model with the FEM disks (coupled linearised backward Euler, about a minute on
+       two cores); ../build/models/fem_jaw/fem_jaw_rigid.urdf is the rigid-TMJ variant. -->
   <time duration_s="0.75" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>

@@ -5,8 +5,8 @@
 <scenario version="1" name="rest">
   <description>Postural rest, rigid TMJ, converted anatomical model</description>
   <model file="../build/models/fem_jaw/fem_jaw_rigid.urdf"/>
-  <!-- The FEM-disk model fem_jaw.urdf loads, but its coupled run does not yet get past the
-       right disk's initial 0.17 mm overlap with its condylar cartilage (issue 4 is open). -->
+  <!-- Not yet checked on the FEM-disk model fem_jaw.urdf (issue 4 is open: opening runs there,
+       clenching does not yet). -->
   <time duration_s="2.0" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>

@@ -1,12 +1,16 @@
-// The FEM-disk anatomical model (fem_jaw.urdf) through the scenario runner: the first 20 ms of
-// maximum opening, after the disks' settle phase, with the coupled linearised backward Euler.
-// Physical and output assertions only (the full-length runs do not yet complete: issue 4).
+// The FEM-disk anatomical model (fem_jaw.urdf) through the scenario runner with the coupled
+// linearised backward Euler at 1 ms: the first 20 ms of maximum opening with every output, and
+// the whole opening (issue 4's stability test: no step cut, penetration below the layer
+// thickness, the disks carried along with their condyles by the ligaments).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <string>
+#include <vector>
 
 #include "jawsim/fem_disk/io/pvd_io.h"
+#include "jawsim/fem_disk/io/vtu_io.h"
 #include "jawsim/plugin/output/sto_reader.h"
 #include "scenario_test_support.h"
 
@@ -57,6 +61,95 @@ TEST(OpenWithDisks, TheFirstStepsRunWithoutCutsAndWriteTheDiskOutputs) {
   const int column = contact.findColumn("disk_right_mandible_peak_pressure_pa");
   ASSERT_GE(column, 0);
   for (const auto& row : contact.rows) EXPECT_GE(row[column], 0);
+}
+
+/// The mean of a .vtu frame's point field `displacement_m` [m].
+Eigen::Vector3d calcMeanDisplacement(const fs::path& vtu) {
+  jawsim::fem::VtuFields fields;
+  jawsim::fem::readVtu(vtu.string(), &fields);
+  for (const jawsim::fem::FieldData& field : fields.point_data) {
+    if (field.name != "displacement_m") continue;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    const size_t n = field.values.size() / 3;
+    for (size_t i = 0; i < n; ++i) sum += Eigen::Vector3d(field.values[3 * i], field.values[3 * i + 1], field.values[3 * i + 2]);
+    return sum / static_cast<double>(n);
+  }
+  ADD_FAILURE() << vtu << " has no displacement_m";
+  return Eigen::Vector3d::Constant(NAN);
+}
+
+TEST(OpenWithDisks, TheWholeOpeningRunsWithoutCutsAndTheDisksGoAlongWithTheCondyles) {
+  const fs::path model = fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw.urdf";
+  if (!fs::exists(model)) GTEST_SKIP() << "no converted anatomical model at " << model;
+  const jawsim::plugin::scenario::Scenario scenario =
+      jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile("open"));
+  jawsim::plugin::run::RunOptions options;
+  options.model_file = model;
+  options.out_dir = fs::path(JAWSIM_BINARY_DIR) / "test-output/scenarios/open_disks_full";
+  fs::remove_all(options.out_dir);
+  const jawsim::plugin::run::RunResult result = jawsim::plugin::run::runScenario(scenario, options);
+  ASSERT_TRUE(result.completed) << result.summary.find("error")->asString();
+  const JsonValue& summary = result.summary;
+  EXPECT_EQ(scenario_test::number(summary, "step_cuts"), 0);
+  EXPECT_NEAR(scenario_test::number(summary, "simulated_time_s"), scenario.duration_s, 1e-9);
+  EXPECT_LT(scenario_test::number(summary, "max_disk_penetration_m"), 0.4e-3);  // d < h always
+  const double gap = scenario_test::number(summary, "max_interincisal_gap_m");
+  EXPECT_GT(gap, 0.02);
+  EXPECT_LT(gap, 0.05);
+  // Held in the joint: at the end each disk still touches both its cartilages, and it has been
+  // carried forward with its condyle (which moves about 11 mm forward and 4 mm down), by at least
+  // a third of the condyle's travel and not past it (in vivo the disk travels about half to two
+  // thirds of the condyle's distance, rotating back over it).
+  const auto contact = jawsim::plugin::output::readStoFile(options.out_dir / "contact.sto");
+  const JsonValue* condyles = summary.find("final_condyle_displacement_m");
+  ASSERT_NE(condyles, nullptr);
+  for (const char* side : {"left", "right"}) {
+    for (const char* layer : {"mandible", "skull"}) {
+      const int column = contact.findColumn(std::string("disk_") + side + "_" + layer + "_nodes");
+      ASSERT_GE(column, 0);
+      EXPECT_GT(contact.rows.back()[column], 10) << side << " " << layer;
+    }
+    const JsonValue* xyz = condyles->find(side);
+    ASSERT_NE(xyz, nullptr);
+    ASSERT_EQ(xyz->items().size(), 3u);
+    const Eigen::Vector3d condyle(xyz->items()[0].asNumber(), xyz->items()[1].asNumber(), xyz->items()[2].asNumber());
+    const auto frames = jawsim::fem::readPvd((options.out_dir / (std::string("disk_") + side + ".pvd")).string());
+    ASSERT_FALSE(frames.empty());
+    const Eigen::Vector3d disk = calcMeanDisplacement(options.out_dir / frames.back().file);
+    // Anterior is −y in the lineage's frame.
+    EXPECT_LT(condyle.y(), -5e-3) << side;
+    EXPECT_GT(disk.y() / condyle.y(), 1.0 / 3.0) << side << ": disk " << disk.transpose() << ", condyle " << condyle.transpose();
+    EXPECT_LT(disk.y() / condyle.y(), 1.0) << side;
+  }
+}
+
+// Step-size convergence (issue 4): the lower incisor's position after the first 0.1 s of opening
+// at h = 1, 0.5 and 0.25 ms. Measured: it moves 0.65 mm from h to h/2 and 0.15 mm from h/2 to
+// h/4 (the gap is 11.8, 12.1 and 12.2 mm), so the change shrinks at least as fast as first order.
+TEST(OpenWithDisks, HalvingTheStepChangesTheIncisorLessEachTime) {
+  const fs::path model = fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw.urdf";
+  if (!fs::exists(model)) GTEST_SKIP() << "no converted anatomical model at " << model;
+  std::vector<Eigen::Vector3d> incisor;
+  for (const double h : {1e-3, 0.5e-3, 0.25e-3}) {
+    jawsim::plugin::scenario::Scenario scenario =
+        jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile("open"));
+    scenario.duration_s = 0.1;
+    scenario.step_s = h;
+    jawsim::plugin::run::RunOptions options;
+    options.model_file = model;
+    options.out_dir = fs::path(JAWSIM_BINARY_DIR) / "test-output/scenarios/open_disks_step";
+    fs::remove_all(options.out_dir);
+    const jawsim::plugin::run::RunResult result = jawsim::plugin::run::runScenario(scenario, options);
+    ASSERT_TRUE(result.completed) << "h = " << h << ": " << result.summary.find("error")->asString();
+    EXPECT_EQ(scenario_test::number(result.summary, "step_cuts"), 0) << "h = " << h;
+    const auto states = jawsim::plugin::output::readStoFile(options.out_dir / "states.sto");
+    Eigen::Vector3d p;
+    for (int i = 0; i < 3; ++i) p[i] = states.rows.back()[states.findColumn(std::string("incisor_") + "xyz"[i] + "_m")];
+    incisor.push_back(p);
+  }
+  const double first = (incisor[1] - incisor[0]).norm(), second = (incisor[2] - incisor[1]).norm();
+  EXPECT_LT(first, 2e-3);
+  EXPECT_LT(second, 0.6 * first) << "changes " << first << " m, then " << second << " m";
 }
 
 }  // namespace

@@ -49,6 +49,11 @@ RunRecorder::RunRecorder(const system::JawSystem& system, RecordedTables tables)
       ligaments_.column_labels.push_back(l.name + q);
     }
   }
+  for (const model::DiskLigament& l : model.disk_ligaments) {
+    for (const char* q : {"_length_m", "_speed_m_per_s", "_force_N"}) {
+      ligaments_.column_labels.push_back(l.name + q);
+    }
+  }
   contact_.name = "contact";
   for (const model::TmjContact& c : model.tmj_contacts) {
     appendXyz(c.name + "_F", "N", &contact_.column_labels);
@@ -118,6 +123,11 @@ void RunRecorder::record(const SimTK::State& state, double time_s) {
     for (int l = 0; l < static_cast<int>(model.ligaments.size()); ++l) {
       const system::LigamentSample s = system_.calcLigamentSample(state, l);
       row.insert(row.end(), {s.length_m, s.lengthening_speed_m_per_s, s.tension_N});
+    }
+    if (const disk::DiskForces* disks = system_.getDiskForces()) {
+      for (const fem::NodeLigamentData& l : disks->getEvaluation(state).ligaments) {
+        row.insert(row.end(), {l.length_m, l.lengthening_speed_m_per_s, l.tension.tension_n});
+      }
     }
     ligaments_.appendRow(t, std::move(row));
   }

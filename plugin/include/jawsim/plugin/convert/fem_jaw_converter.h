@@ -41,7 +41,10 @@ struct FemJawConversionOptions {
   double cartilage_thickness_mm = 0.4;
   /// The disk contacts' area mode (`<disk_contact area>`): "tributary" (each node's own area: the
   /// exact Jacobian) or "shared" (the paper's and ArtiSynth's AJL_CONTOUR penetration-region area).
-  std::string disk_contact_area = "tributary";
+  /// The shared area is the default: with tributary areas single surface nodes of the lineage's
+  /// sliver-rich meshes carry the load alone, and a surface tet collapses under one (measured:
+  /// opening fails at 0.2 s; with shared areas it runs to the end).
+  std::string disk_contact_area = "shared";
 };
 
 /// What a conversion produced (for the command line's summary and for tests).
