@@ -19,17 +19,30 @@ namespace {
 namespace fs = std::filesystem;
 using jawsim::plugin::output::JsonValue;
 
-TEST(OpenWithDisks, TheFirstStepsRunWithoutCutsAndWriteTheDiskOutputs) {
-  const fs::path model = fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw.urdf";
-  if (!fs::exists(model)) GTEST_SKIP() << "no converted anatomical model at " << model;
+fs::path diskModel() { return fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw.urdf"; }
+
+#define SKIP_WITHOUT_DISK_MODEL() \
+  if (!fs::exists(diskModel())) GTEST_SKIP() << "no converted anatomical model at " << diskModel()
+
+fs::path outDir(const std::string& name) { return fs::path(JAWSIM_BINARY_DIR) / "test-output/scenarios" / name; }
+
+/// Runs open.xml on the disk model for `duration_s` at step `step_s` into a fresh outDir(name).
+jawsim::plugin::run::RunResult runOpen(double duration_s, double step_s, const std::string& name) {
   jawsim::plugin::scenario::Scenario scenario =
       jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile("open"));
-  scenario.duration_s = 0.02;
+  scenario.duration_s = duration_s;
+  scenario.step_s = step_s;
   jawsim::plugin::run::RunOptions options;
-  options.model_file = model;
-  options.out_dir = fs::path(JAWSIM_BINARY_DIR) / "test-output/scenarios/open_disks";
+  options.model_file = diskModel();
+  options.out_dir = outDir(name);
   fs::remove_all(options.out_dir);
-  const jawsim::plugin::run::RunResult result = jawsim::plugin::run::runScenario(scenario, options);
+  return jawsim::plugin::run::runScenario(scenario, options);
+}
+
+TEST(OpenWithDisks, TheFirstStepsRunWithoutCutsAndWriteTheDiskOutputs) {
+  SKIP_WITHOUT_DISK_MODEL();
+  const jawsim::plugin::run::RunResult result = runOpen(0.02, 1e-3, "open_disks");
+  const fs::path out = outDir("open_disks");
   ASSERT_TRUE(result.completed) << result.summary.find("error")->asString();
   const JsonValue& summary = result.summary;
   EXPECT_EQ(scenario_test::number(summary, "step_cuts"), 0);
@@ -49,15 +62,15 @@ TEST(OpenWithDisks, TheFirstStepsRunWithoutCutsAndWriteTheDiskOutputs) {
   EXPECT_LT(scenario_test::number(summary, "max_disk_penetration_m"), 0.4e-3);
   // The files: the frames listed by the .pvd exist; steps.sto has one row per step.
   for (const char* name : {"disk_left", "disk_right", "disk_left_skull", "disk_right_mandible"}) {
-    const fs::path pvd = options.out_dir / (std::string(name) + ".pvd");
+    const fs::path pvd = out / (std::string(name) + ".pvd");
     ASSERT_TRUE(fs::exists(pvd)) << pvd;
     const auto frames = jawsim::fem::readPvd(pvd.string());
     ASSERT_FALSE(frames.empty()) << pvd;
-    for (const auto& frame : frames) EXPECT_TRUE(fs::exists(options.out_dir / frame.file)) << frame.file;
+    for (const auto& frame : frames) EXPECT_TRUE(fs::exists(out / frame.file)) << frame.file;
   }
-  const auto steps = jawsim::plugin::output::readStoFile(options.out_dir / "steps.sto");
+  const auto steps = jawsim::plugin::output::readStoFile(out / "steps.sto");
   EXPECT_EQ(steps.numRows(), 20);
-  const auto contact = jawsim::plugin::output::readStoFile(options.out_dir / "contact.sto");
+  const auto contact = jawsim::plugin::output::readStoFile(out / "contact.sto");
   const int column = contact.findColumn("disk_right_mandible_peak_pressure_pa");
   ASSERT_GE(column, 0);
   for (const auto& row : contact.rows) EXPECT_GE(row[column], 0);
@@ -79,19 +92,14 @@ Eigen::Vector3d calcMeanDisplacement(const fs::path& vtu) {
 }
 
 TEST(OpenWithDisks, TheWholeOpeningRunsWithoutCutsAndTheDisksGoAlongWithTheCondyles) {
-  const fs::path model = fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw.urdf";
-  if (!fs::exists(model)) GTEST_SKIP() << "no converted anatomical model at " << model;
-  const jawsim::plugin::scenario::Scenario scenario =
-      jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile("open"));
-  jawsim::plugin::run::RunOptions options;
-  options.model_file = model;
-  options.out_dir = fs::path(JAWSIM_BINARY_DIR) / "test-output/scenarios/open_disks_full";
-  fs::remove_all(options.out_dir);
-  const jawsim::plugin::run::RunResult result = jawsim::plugin::run::runScenario(scenario, options);
+  SKIP_WITHOUT_DISK_MODEL();
+  const double duration_s = jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile("open")).duration_s;
+  const jawsim::plugin::run::RunResult result = runOpen(duration_s, 1e-3, "open_disks_full");
+  const fs::path out = outDir("open_disks_full");
   ASSERT_TRUE(result.completed) << result.summary.find("error")->asString();
   const JsonValue& summary = result.summary;
   EXPECT_EQ(scenario_test::number(summary, "step_cuts"), 0);
-  EXPECT_NEAR(scenario_test::number(summary, "simulated_time_s"), scenario.duration_s, 1e-9);
+  EXPECT_NEAR(scenario_test::number(summary, "simulated_time_s"), duration_s, 1e-9);
   EXPECT_LT(scenario_test::number(summary, "max_disk_penetration_m"), 0.4e-3);  // d < h always
   const double gap = scenario_test::number(summary, "max_interincisal_gap_m");
   EXPECT_GT(gap, 0.02);
@@ -100,7 +108,7 @@ TEST(OpenWithDisks, TheWholeOpeningRunsWithoutCutsAndTheDisksGoAlongWithTheCondy
   // carried forward with its condyle (which moves about 11 mm forward and 4 mm down), by at least
   // a third of the condyle's travel and not past it (in vivo the disk travels about half to two
   // thirds of the condyle's distance, rotating back over it).
-  const auto contact = jawsim::plugin::output::readStoFile(options.out_dir / "contact.sto");
+  const auto contact = jawsim::plugin::output::readStoFile(out / "contact.sto");
   const JsonValue* condyles = summary.find("final_condyle_displacement_m");
   ASSERT_NE(condyles, nullptr);
   for (const char* side : {"left", "right"}) {
@@ -113,9 +121,9 @@ TEST(OpenWithDisks, TheWholeOpeningRunsWithoutCutsAndTheDisksGoAlongWithTheCondy
     ASSERT_NE(xyz, nullptr);
     ASSERT_EQ(xyz->items().size(), 3u);
     const Eigen::Vector3d condyle(xyz->items()[0].asNumber(), xyz->items()[1].asNumber(), xyz->items()[2].asNumber());
-    const auto frames = jawsim::fem::readPvd((options.out_dir / (std::string("disk_") + side + ".pvd")).string());
+    const auto frames = jawsim::fem::readPvd((out / (std::string("disk_") + side + ".pvd")).string());
     ASSERT_FALSE(frames.empty());
-    const Eigen::Vector3d disk = calcMeanDisplacement(options.out_dir / frames.back().file);
+    const Eigen::Vector3d disk = calcMeanDisplacement(out / frames.back().file);
     // Anterior is −y in the lineage's frame.
     EXPECT_LT(condyle.y(), -5e-3) << side;
     EXPECT_GT(disk.y() / condyle.y(), 1.0 / 3.0) << side << ": disk " << disk.transpose() << ", condyle " << condyle.transpose();
@@ -127,22 +135,14 @@ TEST(OpenWithDisks, TheWholeOpeningRunsWithoutCutsAndTheDisksGoAlongWithTheCondy
 // at h = 1, 0.5 and 0.25 ms. Measured: it moves 0.65 mm from h to h/2 and 0.15 mm from h/2 to
 // h/4 (the gap is 11.8, 12.1 and 12.2 mm), so the change shrinks at least as fast as first order.
 TEST(OpenWithDisks, HalvingTheStepChangesTheIncisorLessEachTime) {
-  const fs::path model = fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw.urdf";
-  if (!fs::exists(model)) GTEST_SKIP() << "no converted anatomical model at " << model;
+  SKIP_WITHOUT_DISK_MODEL();
   std::vector<Eigen::Vector3d> incisor;
   for (const double h : {1e-3, 0.5e-3, 0.25e-3}) {
-    jawsim::plugin::scenario::Scenario scenario =
-        jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile("open"));
-    scenario.duration_s = 0.1;
-    scenario.step_s = h;
-    jawsim::plugin::run::RunOptions options;
-    options.model_file = model;
-    options.out_dir = fs::path(JAWSIM_BINARY_DIR) / "test-output/scenarios/open_disks_step";
-    fs::remove_all(options.out_dir);
-    const jawsim::plugin::run::RunResult result = jawsim::plugin::run::runScenario(scenario, options);
+    const jawsim::plugin::run::RunResult result = runOpen(0.1, h, "open_disks_step");
+    const fs::path out = outDir("open_disks_step");
     ASSERT_TRUE(result.completed) << "h = " << h << ": " << result.summary.find("error")->asString();
     EXPECT_EQ(scenario_test::number(result.summary, "step_cuts"), 0) << "h = " << h;
-    const auto states = jawsim::plugin::output::readStoFile(options.out_dir / "states.sto");
+    const auto states = jawsim::plugin::output::readStoFile(out / "states.sto");
     Eigen::Vector3d p;
     for (int i = 0; i < 3; ++i) p[i] = states.rows.back()[states.findColumn(std::string("incisor_") + "xyz"[i] + "_m")];
     incisor.push_back(p);

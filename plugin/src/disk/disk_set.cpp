@@ -5,21 +5,19 @@
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/material/mooney_rivlin.h"
 #include "jawsim/fem_disk/material/volumetric_energy.h"
+#include "jawsim/fem_disk/mesh/mesh_checks.h"
 #include "jawsim/fem_disk/mesh/surface_extraction.h"
 
 namespace jawsim::plugin::disk {
 namespace {
 
-/// The disk's rest mesh with every surface node that starts inside a cartilage layer it contacts
-/// moved out onto the layer's articular face (along the contact normal, by its penetration):
-/// the lineage's right disk overlaps its condylar cartilage by up to 0.17 mm at 73 nodes, which
-/// would otherwise start the run with ~25 MPa on those nodes and kick the jaw. Counts the moved
-/// nodes and the largest move [m] into `moved` and `largest_m`.
-fem::TetMesh resolveInitialOverlap(const model::JawModel& model, int d, int* moved, double* largest_m) {
-  fem::TetMesh mesh = model.disks[d].rest_mesh_G_m;
-  *moved = 0;
-  *largest_m = 0;
-  const fem::ExtractedSurface extracted = fem::extractSurface(mesh);
+/// Moves every surface node of `mesh` (its boundary is `extracted`) that starts inside a
+/// cartilage layer the disk contacts out onto the layer's articular face, along the contact
+/// normal by its penetration: the lineage's right disk overlaps its condylar cartilage by up to
+/// 0.17 mm at 73 nodes, which would otherwise start the run with ~25 MPa on those nodes and kick
+/// the jaw. Counts the moved nodes and the largest move [m] into `body`.
+void resolveInitialOverlap(const model::JawModel& model, int d, const fem::ExtractedSurface& extracted,
+                           fem::TetMesh* mesh, DiskBody* body) {
   const fem::EfNodeSurface surface = fem::makeEfNodeSurface(extracted.surface, model.disks[d].name);
   for (const model::DiskContact& contact : model.disk_contacts) {
     if (contact.disk != d) continue;
@@ -27,7 +25,7 @@ fem::TetMesh resolveInitialOverlap(const model::JawModel& model, int d, int* mov
     fem::RigidPose pose;
     model::calcInitialBodyPose(model, cartilage.body, &pose.rotation, &pose.translation);
     Eigen::VectorXd x(3 * surface.numNodes());
-    for (int k = 0; k < surface.numNodes(); ++k) x.segment<3>(3 * k) = mesh.nodes.col(extracted.surface_to_node[k]);
+    for (int k = 0; k < surface.numNodes(); ++k) x.segment<3>(3 * k) = mesh->nodes.col(extracted.surface_to_node[k]);
     fem::EfContactOptions options;
     options.compute_jacobians = false;
     options.warm_start = false;
@@ -37,12 +35,11 @@ fem::TetMesh resolveInitialOverlap(const model::JawModel& model, int d, int* mov
     for (int k = 0; k < surface.numNodes(); ++k) {
       if (!data.in_contact[k]) continue;
       const Eigen::Vector3d n(data.normal[3 * k], data.normal[3 * k + 1], data.normal[3 * k + 2]);
-      mesh.nodes.col(extracted.surface_to_node[k]) += data.penetration_m[k] * n;
-      ++*moved;
-      *largest_m = std::max(*largest_m, data.penetration_m[k]);
+      mesh->nodes.col(extracted.surface_to_node[k]) += data.penetration_m[k] * n;
+      ++body->initial_overlap_nodes;
+      body->initial_overlap_m = std::max(body->initial_overlap_m, data.penetration_m[k]);
     }
   }
-  return mesh;
 }
 
 DiskBody makeDiskBody(const model::JawModel& model, int d, bool gravity) {
@@ -62,32 +59,24 @@ DiskBody makeDiskBody(const model::JawModel& model, int d, bool gravity) {
   for (const model::DiskLigament& ligament : model.disk_ligaments) {
     if (ligament.disk == d) options.coupled_node_groups.push_back(ligament.nodes);
   }
-  const fem::TetMesh rest_mesh = resolveInitialOverlap(model, d, &body.initial_overlap_nodes, &body.initial_overlap_m);
-  // The density follows from the mass and the rest volume.
-  double volume_m3 = 0;
-  {
-    const fem::TetMesh& mesh = rest_mesh;
-    for (int e = 0; e < mesh.numTets(); ++e) {
-      const Eigen::Vector3d a = mesh.nodes.col(mesh.tets(0, e));
-      volume_m3 += (mesh.nodes.col(mesh.tets(1, e)) - a)
-                       .dot((mesh.nodes.col(mesh.tets(2, e)) - a).cross(mesh.nodes.col(mesh.tets(3, e)) - a)) /
-                   6;
-    }
+  // Moving nodes out of an overlap keeps the topology, so the boundary is extracted once.
+  fem::TetMesh rest_mesh = disk.rest_mesh_G_m;
+  fem::ExtractedSurface extracted = fem::extractSurface(rest_mesh);
+  resolveInitialOverlap(model, d, extracted, &rest_mesh, &body);
+  for (size_t k = 0; k < extracted.surface_to_node.size(); ++k) {
+    extracted.surface.vertices.col(static_cast<Eigen::Index>(k)) = rest_mesh.nodes.col(extracted.surface_to_node[k]);
   }
+  const double volume_m3 = fem::calcTetMeshVolume(rest_mesh);
   JAWSIM_THROW_UNLESS(volume_m3 > 0 && disk.mass_kg > 0, where, "the disk has no positive volume or mass",
                       "give a positively oriented tet mesh and mass_kg > 0");
-  options.density_kg_per_m3 = disk.mass_kg / volume_m3;
-  body.fem = std::make_shared<fem::FemModel>(rest_mesh, material, options, where);
-  fem::ExtractedSurface extracted = fem::extractSurface(rest_mesh);
+  options.density_kg_per_m3 = disk.mass_kg / volume_m3;  // the density follows from the mass
+  body.fem = std::make_shared<fem::FemModel>(std::move(rest_mesh), material, options, where);
   body.surface_to_node = std::move(extracted.surface_to_node);
   body.surface = fem::makeEfNodeSurface(extracted.surface, where + " surface");
   body.gravity_force_N.resize(body.fem->numDofs());
   const Eigen::VectorXd& mass = body.fem->getLumpedMass();
-  for (int n = 0; n < body.fem->numNodes(); ++n) {
-    body.gravity_force_N.segment<3>(3 * n) = mass[n] * (gravity ? model.gravity_G_m_per_s2 : Eigen::Vector3d::Zero());
-  }
-  body.rayleigh_mass_per_s = disk.rayleigh_mass_per_s;
-  body.rayleigh_stiffness_s = disk.rayleigh_stiffness_s;
+  const Eigen::Vector3d g = gravity ? model.gravity_G_m_per_s2 : Eigen::Vector3d::Zero();
+  for (int n = 0; n < body.fem->numNodes(); ++n) body.gravity_force_N.segment<3>(3 * n) = mass[n] * g;
   return body;
 }
 

@@ -82,9 +82,7 @@ void BackwardEulerStepper::evaluate(const Iterate& it, double h) {
   double contact_s = 0;
   if (disk_block_) {
     system_.realize(trial_, SimTK::Stage::Velocity);
-    contact_s = disk_block_->getTimes().contact_s;
-    disk_block_->evaluateContacts(trial_);
-    contact_s = disk_block_->getTimes().contact_s - contact_s;
+    contact_s = disk_block_->evaluateContacts(trial_);
   }
   system_.realize(trial_, SimTK::Stage::Acceleration);
   stats_.rigid_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() - contact_s;
@@ -96,45 +94,34 @@ bool BackwardEulerStepper::updateJacobian(double h, Iterate* it, bool at_predict
   const int nu = it->u.size();
   const int nz = it->z.size();
   if (disk_block_) disk_block_->beginMatrix(trial_, h, at_predictor);
-  Iterate plus = *it;
   Eigen::MatrixXd jacobian = Eigen::MatrixXd::Identity(nu, nu);
+  z_diagonal_.setOnes(nz);
   if (rigid_frozen_) {
-    // The rigid unknowns are held: r_u ≡ 0 and the border vanishes, so Δu = 0.
+    // The rigid unknowns are held: r_u ≡ r_z ≡ 0 and the border vanishes, so Δu = Δz = 0.
     if (disk_block_) disk_block_->clearBorder();
-    z_diagonal_.setOnes(nz);
-    trial_is_iterate_ = false;
-    ++stats_.jacobian_updates;
-    jacobian_h_ = h;
-    if (disk_block_) {
-      jacobian_valid_ = disk_block_->endMatrix(jacobian);
-      stats_.factorizations = disk_block_->getFactorizations();
-      return jacobian_valid_;
+  } else {
+    Iterate plus = *it;
+    for (int j = 0; j < nu; ++j) {
+      const double du = 1e-7 * std::max(1.0, std::abs(it->u[j]));
+      plus.u[j] = it->u[j] + du;
+      calcResidual(h, &plus, false);  // the disks' own forces do not depend on u
+      jacobian.col(j) = (plus.r_u - it->r_u) / du;
+      if (disk_block_) disk_block_->setBorderColumn(trial_, j, du, h);
+      plus.u[j] = it->u[j];
     }
-    jacobian_lu_.compute(jacobian);
-    jacobian_valid_ = true;
-    return true;
-  }
-  for (int j = 0; j < nu; ++j) {
-    const double du = 1e-7 * std::max(1.0, std::abs(it->u[j]));
-    plus.u[j] = it->u[j] + du;
-    calcResidual(h, &plus, false);  // the disks' own forces do not depend on u
-    jacobian.col(j) = (plus.r_u - it->r_u) / du;
-    if (disk_block_) disk_block_->setBorderColumn(trial_, j, du, h);
-    plus.u[j] = it->u[j];
-  }
-  // ż_i depends on z_i alone for activations, so one evaluation with every z perturbed gives
-  // the diagonal of ∂r_z/∂z.
-  z_diagonal_.resize(nz);
-  if (nz > 0) {
-    Eigen::VectorXd dz(nz);
-    for (int i = 0; i < nz; ++i) {
-      dz[i] = 1e-7 * std::max(1.0, std::abs(it->z[i]));
-      plus.z[i] += dz[i];
-    }
-    calcResidual(h, &plus, false);
-    for (int i = 0; i < nz; ++i) {
-      z_diagonal_[i] = (plus.r_z[i] - it->r_z[i]) / dz[i];
-      if (!(std::abs(z_diagonal_[i]) > 1e-12)) z_diagonal_[i] = 1.0;
+    // ż_i depends on z_i alone for activations, so one evaluation with every z perturbed gives
+    // the diagonal of ∂r_z/∂z.
+    if (nz > 0) {
+      Eigen::VectorXd dz(nz);
+      for (int i = 0; i < nz; ++i) {
+        dz[i] = 1e-7 * std::max(1.0, std::abs(it->z[i]));
+        plus.z[i] += dz[i];
+      }
+      calcResidual(h, &plus, false);
+      for (int i = 0; i < nz; ++i) {
+        z_diagonal_[i] = (plus.r_z[i] - it->r_z[i]) / dz[i];
+        if (!(std::abs(z_diagonal_[i]) > 1e-12)) z_diagonal_[i] = 1.0;
+      }
     }
   }
   trial_is_iterate_ = false;  // the trial now holds the last perturbed state
@@ -149,6 +136,18 @@ bool BackwardEulerStepper::updateJacobian(double h, Iterate* it, bool at_predict
   jacobian_lu_.compute(jacobian);
   jacobian_valid_ = true;
   return true;
+}
+
+void BackwardEulerStepper::solveUpdate(const Iterate& it, Eigen::VectorXd* du, std::vector<Eigen::VectorXd>* dv) {
+  if (disk_block_) {
+    disk_block_->solve(it.r_v, it.r_u, dv, du);
+  } else {
+    *du = -jacobian_lu_.solve(it.r_u);
+  }
+}
+
+void BackwardEulerStepper::noteInversion() {
+  if (disk_block_ && disk_block_->getInvertedElement() >= 0) last_failure_ = disk_block_->describeInversion();
 }
 
 void BackwardEulerStepper::calcResidual(double h, Iterate* it, bool with_disks) {
@@ -212,24 +211,20 @@ bool BackwardEulerStepper::tryLinearizedStep(double h) {
   if (disk_block_) current.v = disk_block_->getVelocities(state_);
   calcResidual(h, &current);
   if (!std::isfinite(current.residual) || !updateJacobian(h, &current, true)) {
-    if (disk_block_ && disk_block_->getInvertedElement() >= 0) last_failure_ = disk_block_->describeInversion();
+    noteInversion();
     return false;
   }
   ++stats_.newton_iterations;
   Eigen::VectorXd du;
   std::vector<Eigen::VectorXd> dv;
-  if (disk_block_) {
-    disk_block_->solve(current.r_v, current.r_u, &dv, &du);
-  } else {
-    du = -jacobian_lu_.solve(current.r_u);
-  }
+  solveUpdate(current, &du, &dv);
   for (int i = 0; i < nu; ++i) current.u[i] += du[i];
   for (int i = 0; i < nz; ++i) current.z[i] -= current.r_z[i] / z_diagonal_[i];
   for (int d = 0; d < num_disks; ++d) current.v[d] += dv[d];
   calcResidual(h, &current);  // realizes the new state (its residual is not driven to zero)
   jacobian_valid_ = false;    // the next step linearises afresh
   if (!std::isfinite(current.residual)) {
-    if (disk_block_ && disk_block_->getInvertedElement() >= 0) last_failure_ = disk_block_->describeInversion();
+    noteInversion();
     return false;
   }
   return acceptTrial(1);
@@ -245,9 +240,6 @@ bool BackwardEulerStepper::tryNewton(double h) {
   current.z = rigid_frozen_ ? state_.getZ() : state_.getZ() + h * state_.getZDot();
   if (disk_block_) current.v = disk_block_->getVelocities(state_);
   calcResidual(h, &current);
-  const auto noteInversion = [&]() {
-    if (disk_block_ && disk_block_->getInvertedElement() >= 0) last_failure_ = disk_block_->describeInversion();
-  };
   if (!std::isfinite(current.residual)) {
     noteInversion();
     return false;
@@ -262,11 +254,7 @@ bool BackwardEulerStepper::tryNewton(double h) {
   std::vector<Eigen::VectorXd> dv;
   for (int iteration = 1; iteration <= settings_.max_iterations; ++iteration) {
     ++stats_.newton_iterations;
-    if (disk_block_) {
-      disk_block_->solve(current.r_v, current.r_u, &dv, &du);
-    } else {
-      du = -jacobian_lu_.solve(current.r_u);
-    }
+    solveUpdate(current, &du, &dv);
     Eigen::VectorXd dz(nz);
     for (int i = 0; i < nz; ++i) dz[i] = -current.r_z[i] / z_diagonal_[i];
     const double max_du = du.lpNorm<Eigen::Infinity>();

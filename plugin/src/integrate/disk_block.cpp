@@ -62,12 +62,14 @@ void DiskBlock::setTrial(const SimTK::State& state_n, const std::vector<Eigen::V
   }
 }
 
-void DiskBlock::evaluateContacts(const SimTK::State& trial) {
+double DiskBlock::evaluateContacts(const SimTK::State& trial) {
   const Clock::time_point start = Clock::now();
   const disk::DiskEvaluation& evaluation = disks_.getEvaluation(trial);
-  times_.contact_s += secondsSince(start);
+  const double elapsed_s = secondsSince(start);
+  times_.contact_s += elapsed_s;
   contact_count_ = 0;
   for (const fem::EfContactData& data : evaluation.contacts) contact_count_ += data.num_contacts;
+  return elapsed_s;
 }
 
 double DiskBlock::calcResidual(const SimTK::State& state_n, const SimTK::State& trial,
@@ -89,17 +91,18 @@ double DiskBlock::calcResidual(const SimTK::State& state_n, const SimTK::State& 
     }
     const Eigen::VectorXd& mass = fem.getLumpedMass();
     const Eigen::VectorXd& v_n = disks_.getNodeVelocities(state_n, d);
+    const double alpha = fem.getOptions().rayleigh_mass_per_s, beta = fem.getOptions().rayleigh_stiffness_s;
     Eigen::VectorXd force = fem_data_[d].internal_force + body.gravity_force_N + evaluation.node_force_N[d];
-    if (body.rayleigh_stiffness_s != 0) {
+    if (beta != 0) {
       const Eigen::VectorXd Kv = stiffness_[d].selfadjointView<Eigen::Upper>() * v[d];
-      force -= body.rayleigh_stiffness_s * Kv;
+      force -= beta * Kv;
     }
     Eigen::VectorXd& r = (*r_v)[d];
     r.resize(fem.numDofs());
     for (int n = 0; n < fem.numNodes(); ++n) {
       for (int i = 0; i < 3; ++i) {
         const int k = 3 * n + i;
-        r[k] = mass[n] * (v[d][k] - v_n[k]) - h * (force[k] - body.rayleigh_mass_per_s * mass[n] * v[d][k]);
+        r[k] = mass[n] * (v[d][k] - v_n[k]) - h * (force[k] - alpha * mass[n] * v[d][k]);
         merit += r[k] * r[k] / mass[n];
       }
     }
@@ -123,14 +126,15 @@ void DiskBlock::beginMatrix(const SimTK::State& trial, double h, bool anticipate
     const Clock::time_point start = Clock::now();
     fem::calcFemState(fem, disks_.getNodePositions(trial, d), fem::AssemblyOutput::kForceAndStiffness,
                       &fem_data_[d]);
-    stiffness_[d] = fem_data_[d].stiffness;
+    const double alpha = fem.getOptions().rayleigh_mass_per_s, beta = fem.getOptions().rayleigh_stiffness_s;
+    if (beta != 0) stiffness_[d] = fem_data_[d].stiffness;  // held for the residual's βKv
     fem::SparseMatrix& A = matrix_[d];
     const double* K = fem_data_[d].stiffness.valuePtr();
     double* a = A.valuePtr();
-    const double k_scale = h * h + h * body.rayleigh_stiffness_s;
+    const double k_scale = h * h + h * beta;
     for (Eigen::Index i = 0; i < A.nonZeros(); ++i) a[i] = k_scale * K[i];
     const Eigen::VectorXd& mass = fem.getLumpedMass();
-    for (int k = 0; k < fem.numDofs(); ++k) a[diagonal_[d][k]] += (1 + h * body.rayleigh_mass_per_s) * mass[k / 3];
+    for (int k = 0; k < fem.numDofs(); ++k) a[diagonal_[d][k]] += (1 + h * alpha) * mass[k / 3];
     times_.assembly_s += secondsSince(start);
     addContactBlocks(d, trial, evaluation, h, anticipate_contacts);
     addLigamentBlocks(d, evaluation, h);

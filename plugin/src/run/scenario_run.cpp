@@ -306,31 +306,29 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
   std::string failure;
   const auto integration_start = std::chrono::steady_clock::now();
   try {
-    if (jaw.getDiskForces() != nullptr && scenario.initial_pose.disk_settle_time_s > 0) {
-      // The disks relax between bones held still, before anything else (see InitialPose).
-      const double settle_s = scenario.initial_pose.disk_settle_time_s;
-      state.setTime(-settle_s);
-      BackwardEulerAdvancer disk_settler(jaw.getSystem(), scenario.step_s, scenario.integrator.newton,
-                                         jaw.getDiskForces());
-      disk_settler.setRigidFrozen(true);
-      disk_settler.initialize(state);
-      disk_settler.stepTo(0.0);
-      steps += disk_settler.getNumSteps();
-      output::JsonValue settle_summary = output::JsonValue::object();
-      disk_settler.addStatistics(&settle_summary);
-      summary.set("disk_settle_time_s", settle_s).set("disk_settle", std::move(settle_summary));
-      state = disk_settler.getState();
-      state.setTime(0.0);
-    }
-    if (scenario.initial_pose.settle) {
-      // Settle with zero excitation over [−T, 0], so the recorded run starts at t = 0.
-      state.setTime(-scenario.initial_pose.settle_time_s);
-      std::unique_ptr<Advancer> settler = makeAdvancer(jaw, scenario);
+    // A settle phase runs over [−T, 0] from `state` and leaves the state at t = 0.
+    const auto settle = [&](Advancer* settler, double duration_s) {
+      state.setTime(-duration_s);
       settler->initialize(state);
       settler->stepTo(0.0);
       steps += settler->getNumSteps();
       state = settler->getState();
       state.setTime(0.0);
+    };
+    if (jaw.getDiskForces() != nullptr && scenario.initial_pose.disk_settle_time_s > 0) {
+      // The disks relax between bones held still, before anything else (see InitialPose).
+      BackwardEulerAdvancer disk_settler(jaw.getSystem(), scenario.step_s, scenario.integrator.newton,
+                                         jaw.getDiskForces());
+      disk_settler.setRigidFrozen(true);
+      settle(&disk_settler, scenario.initial_pose.disk_settle_time_s);
+      output::JsonValue settle_summary = output::JsonValue::object();
+      disk_settler.addStatistics(&settle_summary);
+      summary.set("disk_settle_time_s", scenario.initial_pose.disk_settle_time_s)
+          .set("disk_settle", std::move(settle_summary));
+    }
+    if (scenario.initial_pose.settle) {
+      // Settle with zero excitation, so the recorded run starts at t = 0.
+      settle(makeAdvancer(jaw, scenario).get(), scenario.initial_pose.settle_time_s);
       summary.set("settle_time_s", scenario.initial_pose.settle_time_s);
     }
     std::unique_ptr<Advancer> advancer = makeAdvancer(jaw, scenario);

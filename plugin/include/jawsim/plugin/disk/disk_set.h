@@ -28,6 +28,7 @@ struct DiskBody {
   std::string side;
   /// Rest mesh in G at the initial pose [m]: the model's, with the surface nodes that start inside
   /// a cartilage layer moved out onto its articular face (see initial_overlap_nodes).
+  /// Its options hold the Rayleigh damping D = αM + βK of the disk.
   std::shared_ptr<const fem::FemModel> fem;
   int initial_overlap_nodes = 0;             ///< surface nodes moved out of a layer at load
   double initial_overlap_m = 0;              ///< the largest such move [m]
@@ -35,8 +36,6 @@ struct DiskBody {
   std::vector<int> surface_to_node;
   fem::EfNodeSurface surface;                ///< triangles over the surface vertices, tributary areas
   Eigen::VectorXd gravity_force_N;           ///< [3N] m_i g, the lumped weight of every node
-  double rayleigh_mass_per_s = 0;            ///< α [1/s]
-  double rayleigh_stiffness_s = 0;           ///< β [s]
 };
 
 /// A disk's surface against a cartilage layer on a rigid body.

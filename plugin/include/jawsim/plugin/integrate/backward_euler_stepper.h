@@ -151,6 +151,10 @@ class BackwardEulerStepper {
   /// its residuals, and with disks the coupled matrix (`at_predictor`: a step's first, see
   /// DiskBlock::kAnticipatedContactFraction). False when the matrix is unusable.
   bool updateJacobian(double h, Iterate* it, bool at_predictor);
+  /// The Newton update (Δu, Δv) at `it` with the current matrix (Δz is diagonal, the caller's).
+  void solveUpdate(const Iterate& it, Eigen::VectorXd* du, std::vector<Eigen::VectorXd>* dv);
+  /// Makes the last disk inversion, if any, the failure message.
+  void noteInversion();
 
   const SimTK::MultibodySystem& system_;
   BackwardEulerSettings settings_;

@@ -58,8 +58,8 @@ class DiskBlock {
   /// Writes x = x_n + h v and v into `trial` (x_n from `state_n`).
   void setTrial(const SimTK::State& state_n, const std::vector<Eigen::VectorXd>& v, double h,
                 SimTK::State* trial) const;
-  /// Evaluates the contacts of `trial` (realized to Velocity) and times it.
-  void evaluateContacts(const SimTK::State& trial);
+  /// Evaluates the contacts of `trial` (realized to Velocity); returns the wall time it took [s].
+  double evaluateContacts(const SimTK::State& trial);
   /// r_v per disk at the realized `trial`; returns Σ_d r_vᵀ M⁻¹ r_v [kg·m²/s²], the squared
   /// kinetic-energy norm of the residual (comparable to the rigid r_uᵀ M_r r_u), or +∞ for a
   /// non-finite value or an inverted element (then getInvertedElement names it).
