@@ -16,6 +16,7 @@
 #include "jawsim/fem_disk/mesh/tetgen_mesher.h"
 #include "jawsim/fem_disk/post/mesh_quality.h"
 #include "jawsim/plugin/convert/fem_jaw_converter.h"
+#include "jawsim/plugin/make_model/parametric_jaw.h"
 #include "jawsim/plugin/fem_problem/feb_reader.h"
 #include "jawsim/plugin/fem_problem/problem_runner.h"
 #include "jawsim/plugin/fem_problem/problem_xml_reader.h"
@@ -99,6 +100,25 @@ const char* kConvertUsage =
     "  --data DIR  the data set folder, holding model.yaml (default: the build's\n"
     "              JAWSIM_SHARED_DIR/anatomy/fem_jaw, see 'jawsim convert --help')\n"
     "  --out DIR   the output folder, created if absent (default: fem_jaw)\n";
+
+const char* kMakeModelUsage =
+    "usage: jawsim make-model parametric [--out DIR] [--eminence-slope-deg 40] [--eminence-height-mm 7]\n"
+    "                                    [--disk-posterior-band-mm 3] [--disk-intermediate-mm 1]\n"
+    "                                    [--disk-anterior-band-mm 2] [--cartilage-thickness-mm 0.4]\n"
+    "                                    [--disk-max-edge-mm L]\n"
+    "\n"
+    "Generates jawsim's own jaw model from published figures (models/README.md): writes\n"
+    "DIR/parametric_jaw.urdf (FEM disks), DIR/parametric_jaw_rigid.urdf (rigid TMJ) and\n"
+    "DIR/meshes/*.obj. The defaults give the committed models/parametric_jaw/.\n"
+    "\n"
+    "  --out DIR                    the output folder, created if absent (default: parametric_jaw)\n"
+    "  --eminence-slope-deg A       steepest angle of the eminence's posterior slope (10-70)\n"
+    "  --eminence-height-mm H       fossa roof to eminence crest\n"
+    "  --disk-posterior-band-mm T   disk thickness at the posterior band\n"
+    "  --disk-intermediate-mm T     ... at the intermediate zone (thinner than both bands)\n"
+    "  --disk-anterior-band-mm T    ... at the anterior band\n"
+    "  --cartilage-thickness-mm H   both elastic-foundation cartilage layers\n"
+    "  --disk-max-edge-mm L         TetGen volume bound for the disks (default: none, -pQ)\n";
 
 /// The data set folder compiled in (the build's JAWSIM_SHARED_DIR), empty when none was given.
 std::string defaultFemJawDataDir() {
@@ -361,6 +381,54 @@ int runConvert(const std::vector<std::string>& args, std::ostream& out) {
   return kExitOk;
 }
 
+/// A number option of make-model: any finite number (the generator checks its range and names the option).
+double parseNumberOption(const ParsedArgs& parsed, const std::string& name, double default_value) {
+  const std::optional<std::string> text = parsed.option(name);
+  if (!text) return default_value;
+  const std::optional<double> value = xml::parseFiniteDouble(*text);
+  if (!value) throw UsageError(name + " is '" + *text + "'; it needs a number", "make-model");
+  return *value;
+}
+
+int runMakeModel(const std::vector<std::string>& args, std::ostream& out) {
+  const ParsedArgs parsed =
+      parseArgs(args, "make-model",
+                {"--out", "--eminence-slope-deg", "--eminence-height-mm", "--disk-posterior-band-mm",
+                 "--disk-intermediate-mm", "--disk-anterior-band-mm", "--cartilage-thickness-mm", "--disk-max-edge-mm"},
+                {});
+  if (parsed.help) {
+    out << kMakeModelUsage;
+    return kExitOk;
+  }
+  if (parsed.positional.size() != 1 || parsed.positional.front() != "parametric") {
+    throw UsageError("give the model to make: parametric", "make-model");
+  }
+  make_model::ParametricJawOptions options;
+  make_model::TmjShapeOptions& t = options.tmj;
+  t.eminence_slope_deg = parseNumberOption(parsed, "--eminence-slope-deg", t.eminence_slope_deg);
+  t.eminence_height_mm = parseNumberOption(parsed, "--eminence-height-mm", t.eminence_height_mm);
+  t.disk_posterior_band_mm = parseNumberOption(parsed, "--disk-posterior-band-mm", t.disk_posterior_band_mm);
+  t.disk_intermediate_mm = parseNumberOption(parsed, "--disk-intermediate-mm", t.disk_intermediate_mm);
+  t.disk_anterior_band_mm = parseNumberOption(parsed, "--disk-anterior-band-mm", t.disk_anterior_band_mm);
+  t.cartilage_thickness_mm = parseNumberOption(parsed, "--cartilage-thickness-mm", t.cartilage_thickness_mm);
+  options.disk_max_edge_mm = parseNumberOption(parsed, "--disk-max-edge-mm", 0);
+  if (parsed.option("--disk-max-edge-mm") && !(options.disk_max_edge_mm > 0)) {
+    options.disk_max_edge_mm = -1;  // the generator names the option
+  }
+  const std::filesystem::path out_dir = parsed.option("--out").value_or("parametric_jaw");
+  const make_model::ParametricJawReport report = make_model::generateParametricJaw(out_dir, options);
+  out << "wrote " << report.urdf_path.string() << ", " << report.rigid_urdf_path.string() << " and "
+      << report.mesh_paths.size() << " meshes; muscles: " << report.num_muscles << "\n";
+  for (int s = 0; s < 2; ++s) {
+    const make_model::TmjGeometry& g = report.joints[s];
+    out << g.side << " TMJ: condyle top (" << fixed(g.origin_G_mm.x(), 5) << ", " << fixed(g.origin_G_mm.y(), 5) << ", "
+        << fixed(g.origin_G_mm.z(), 5) << ") mm; disk " << g.disk_G_mm.numVertices() << " surface vertices, "
+        << g.disk_G_mm.numTriangles() << " triangles; disk-condyle clearance " << fixed(g.min_vertical_gap_condyle_mm, 4)
+        << " mm; rigid condyle sphere radius " << fixed(report.rigid_condyle_radius_mm[s], 5) << " mm\n";
+  }
+  return kExitOk;
+}
+
 }  // namespace
 
 std::string usageText() {
@@ -372,6 +440,8 @@ std::string usageText() {
          "commands:\n"
          "  convert fem-jaw [--data DIR] [--out DIR]\n"
          "                                          convert the fem_jaw data set into a jaw model\n"
+         "  make-model parametric [--out DIR] [--eminence-slope-deg A] ...\n"
+         "                                          generate jawsim's own jaw model from figures\n"
          "  fem PROBLEM.(xml|feb) [--out DIR] [--quiet] [--threads N]\n"
          "                                          run a standalone FE problem (jawsim or FEBio)\n"
          "  run SCENARIO.xml [--out DIR] [--model MODEL.urdf]\n"
@@ -409,6 +479,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (command == "run") return runRun(rest, out, terminal);
     if (command == "validate") return runValidate(rest, out, err);
     if (command == "convert") return runConvert(rest, out);
+    if (command == "make-model") return runMakeModel(rest, out);
     err << prefix << "unknown command '" << command << "'. Run 'jawsim --help' for the commands.\n";
     return kExitInputError;
   } catch (const UsageError& error) {
