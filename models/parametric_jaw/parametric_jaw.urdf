@@ -243,27 +243,27 @@
       <wrap_cylinder center="-49.88653 44.18151 39.94377" axis="0.987781609 0.103969227 0.116094328" radius="4"/>
     </disk_ligament>
     <disk_ligament name="posterior_left" disk="disk_left" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="7.5">
-      <attachment nodes="1017 829 922 923 1016 830 738 739 651 2010 2011 1018 828 650 921 924"/>
+      <attachment nodes="1017 829 922 923 1016 830 738 739 2010 2011 651 1018 828 650 921 924"/>
       <anchor body="skull" point="55.33877 -3.137865 -0.504122"/>
     </disk_ligament>
     <disk_ligament name="posterior_right" disk="disk_right" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="7.5">
-      <attachment nodes="1017 829 922 923 1016 830 738 739 651 2010 2011 1018 828 650 921 924"/>
+      <attachment nodes="1017 829 922 923 1016 830 738 739 2010 2011 651 1018 828 650 921 924"/>
       <anchor body="skull" point="-44.941075 -2.024094 -0.831066"/>
     </disk_ligament>
     <disk_ligament name="lateral_left" disk="disk_left" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="2.5">
-      <attachment nodes="993 899 806 1987 1988 716 994 1895 900 1087 992 1894 807 898 717 805"/>
+      <attachment nodes="993 899 806 1987 1894 716 994 900 1087 992 807 2080 1988 898 1986 717"/>
       <anchor body="mandible" point="62.010512 38.702142 38.663712"/>
     </disk_ligament>
     <disk_ligament name="lateral_right" disk="disk_right" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="2.5">
-      <attachment nodes="946 1040 2034 1041 852 853 2033 761 1940 945 947 1939 760 762 2035 1941"/>
+      <attachment nodes="946 2034 1040 1041 852 853 761 1941 945 1940 947 2035 2033 760 762 1849"/>
       <anchor body="mandible" point="-61.072439 42.816622 37.651865"/>
     </disk_ligament>
     <disk_ligament name="medial_left" disk="disk_left" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="1.9">
-      <attachment nodes="946 1040 2034 1041 852 853 2033 761 1940 945 947 1939 760 762 2035 1941"/>
+      <attachment nodes="946 2034 1040 1041 852 853 761 1941 945 1940 947 2035 2033 760 762 1849"/>
       <anchor body="mandible" point="40.083312 44.135062 41.508687"/>
     </disk_ligament>
     <disk_ligament name="medial_right" disk="disk_right" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="1.9">
-      <attachment nodes="993 899 806 1987 1988 716 994 1895 900 1087 992 1894 807 898 717 805"/>
+      <attachment nodes="993 899 806 1987 1894 716 994 900 1087 992 807 2080 1988 898 1986 717"/>
       <anchor body="mandible" point="-39.887439 47.141222 38.415645"/>
     </disk_ligament>
     <bite_plane name="BiteICP" stiffness="2000000" exponent="1" dissipation_s_per_m="2">

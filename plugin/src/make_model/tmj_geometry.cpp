@@ -107,11 +107,11 @@ double bandThickness(double v, const double (&knot_v)[3], const double (&knot_t)
 
 void validateTmjShape(const TmjShapeOptions& o) {
   requireFinitePositive(o.eminence_height_mm, "--eminence-height-mm", "give the eminence height in mm (about 7)");
-  if (!(std::isfinite(o.eminence_slope_deg) && o.eminence_slope_deg >= 10 && o.eminence_slope_deg <= 70)) {
+  if (!(std::isfinite(o.eminence_slope_deg) && o.eminence_slope_deg >= 20 && o.eminence_slope_deg <= 50)) {
     throw fem::InputError("jawsim make-model parametric",
                           "--eminence-slope-deg is " + std::to_string(o.eminence_slope_deg) +
-                              "; the generator builds slopes from 10 to 70 degrees",
-                          "give the eminence's posterior slope in degrees, 10 to 70 (about 35-45 in adults)");
+                              "; the generator builds slopes from 20 to 50 degrees",
+                          "give the eminence's posterior slope in degrees, 20 to 50 (about 35-45 in adults)");
   }
   requireFinitePositive(o.disk_posterior_band_mm, "--disk-posterior-band-mm", "give a thickness in mm (about 3)");
   requireFinitePositive(o.disk_intermediate_mm, "--disk-intermediate-mm", "give a thickness in mm (about 1)");
@@ -136,6 +136,16 @@ void validateTmjShape(const TmjShapeOptions& o) {
                               std::to_string(o.eminence_height_mm) + " mm (--eminence-height-mm)",
                           "give thinner bands (--disk-posterior-band-mm, --disk-anterior-band-mm) or a higher "
                           "eminence");
+  }
+  // The disk's bottom is the fossa offset by the thickness: it folds where a band is thicker than
+  // the fossa's radius of curvature at the roof, a1 / tan(slope) (the postglenoid side: a1 / tan 50°).
+  const double roof_radius = kRoofRamp_mm / std::tan(std::max(o.eminence_slope_deg, kPostglenoidSlope_deg) * kPi / 180);
+  if (o.disk_posterior_band_mm >= roof_radius) {
+    throw fem::InputError("jawsim make-model parametric",
+                          "--disk-posterior-band-mm (" + std::to_string(o.disk_posterior_band_mm) +
+                              " mm) is not less than the fossa roof's radius of curvature (" +
+                              std::to_string(roof_radius) + " mm): the disk's lower face would fold",
+                          "give a thinner posterior band (about 3 mm)");
   }
   if (o.disk_spacing_mm > 1.5 || o.disk_spacing_mm < 0.1) {
     throw fem::InputError("jawsim make-model parametric",
@@ -284,9 +294,12 @@ TmjGeometry buildTmjGeometry(const std::string& side, const Vector3d& top_G, con
     const double u = Wd * rho * std::cos(phi), v = v0 + Bd * rho * std::sin(phi);
     return Vector3d(u, v, profile.height(v) - o.clearance_mm);
   };
-  const auto dropAt = [&](double v, double taper) {
-    const double slope = profile.slope(v);
-    return bandThickness(v, knot_v, knot_t) * taper * std::sqrt(1 + slope * slope);
+  // The bottom under a top point: along the fossa's normal (down, into the joint) by the band
+  // thickness times the rim taper, so that the thickness measured normal to the top is t.
+  const auto bottomOf = [&](const Vector3d& top_point, double taper) {
+    const double v = top_point.y();
+    const Vector3d normal_down = Vector3d(0, profile.slope(v), -1).normalized();
+    return Vector3d(top_point + bandThickness(v, knot_v, knot_t) * taper * normal_down);
   };
   // Top: centre and rings; the rim ring is shared with the bottom.
   Rings top, bottom;
@@ -294,7 +307,7 @@ TmjGeometry buildTmjGeometry(const std::string& side, const Vector3d& top_G, con
     Rings& r = pass == 0 ? top : bottom;
     const int centre = static_cast<int>(disk.size());
     Vector3d p = topPoint(0, 0);
-    if (pass == 1) p.z() -= dropAt(p.y(), 1.0);
+    if (pass == 1) p = bottomOf(p, 1.0);
     disk.push_back(p);
     param.push_back(Vector2d::Zero());
     r.index.push_back({centre});
@@ -312,7 +325,7 @@ TmjGeometry buildTmjGeometry(const std::string& side, const Vector3d& top_G, con
           continue;
         }
         Vector3d q = topPoint(specs[k].rho, phi);
-        if (pass == 1) q.z() -= dropAt(q.y(), specs[k].taper);
+        if (pass == 1) q = bottomOf(q, specs[k].taper);
         index.push_back(static_cast<int>(disk.size()));
         disk.push_back(q);
         param.push_back(Vector2d(specs[k].rho * std::cos(phi), specs[k].rho * std::sin(phi)));

@@ -20,8 +20,8 @@
 ///    then stays at the crest level; posteriorly it falls as the postglenoid process. Normals
 ///    point down, into the joint;
 ///  - disk: over an elliptic footprint under the fossa, its top is the fossa lowered by the
-///    clearance c, its bottom lies below by the thickness profile t(v) (normal thickness, so the
-///    vertical drop is t·√(1 + F′²)), through the three bands (cosine interpolation, flat at each
+///    clearance c, its bottom lies below it along the fossa's normal by the thickness profile
+///    t(v) (so t is the thickness measured normal to the top), through the three bands (cosine interpolation, flat at each
 ///    band), with a rounded rim (a quarter ellipse over the outer 30 % of the footprint). The
 ///    fossa and the disk are then lowered together until the disk bottom is c above the condyle
 ///    at its closest point (vertically), so the disk touches neither layer at the start;
@@ -38,7 +38,7 @@ namespace jawsim::plugin::make_model {
 
 /// The figures a parametric TMJ is built from [mm, degrees]. Checked by validateTmjShape.
 struct TmjShapeOptions {
-  double eminence_slope_deg = 40.0;      ///< steepest angle of the eminence's posterior slope
+  double eminence_slope_deg = 40.0;      ///< steepest angle of the eminence's posterior slope (20–50°)
   double eminence_height_mm = 7.0;       ///< fossa roof to eminence crest
   double disk_posterior_band_mm = 3.0;
   double disk_intermediate_mm = 1.0;
