@@ -21,3 +21,16 @@ else()
   message(STATUS "jawsim: ${JAWSIM_FEM_JAW_DATA_DIR}/model.yaml not found; the fem_jaw model is not generated "
                  "(set JAWSIM_SHARED_DIR to the shared data folder)")
 endif()
+
+# parametric_jaw: jawsim's own jaw, generated from published figures (`jawsim make-model
+# parametric`, models/README.md). The defaults are committed in models/parametric_jaw/; this target
+# regenerates them into the build tree (a test compares the committed files with a fresh generation).
+set(_parametric_out "${PROJECT_BINARY_DIR}/models/parametric_jaw")
+add_custom_command(
+  OUTPUT "${_parametric_out}/parametric_jaw.urdf" "${_parametric_out}/parametric_jaw_rigid.urdf"
+  COMMAND jawsim make-model parametric --out "${_parametric_out}"
+  DEPENDS jawsim
+  COMMENT "Generating the parametric jaw into ${_parametric_out}"
+  VERBATIM)
+add_custom_target(parametric_jaw_model DEPENDS "${_parametric_out}/parametric_jaw.urdf"
+                                               "${_parametric_out}/parametric_jaw_rigid.urdf")
