@@ -218,10 +218,10 @@
       <point body="mandible" point="-40.486419 47.7052872 37.33364"/>
       <point body="skull" point="-47.049736 1.4312215 -5.324311"/>
     </ligament>
-    <disk name="disk_left" side="left" mass_kg="0.0006" rayleigh_mass_per_s="40" rayleigh_stiffness_s="0" surface="meshes/disk_left.obj">
+    <disk name="disk_left" side="left" mass_kg="0.0006" rayleigh_mass_per_s="40" rayleigh_stiffness_s="0" surface="meshes/disk_left.obj" radius_edge_ratio="2" preserve_surface="true">
       <mooney_rivlin c1_pa="900000" c2_pa="900" bulk_modulus_pa="90000000"/>
     </disk>
-    <disk name="disk_right" side="right" mass_kg="0.0006" rayleigh_mass_per_s="40" rayleigh_stiffness_s="0" surface="meshes/disk_right.obj">
+    <disk name="disk_right" side="right" mass_kg="0.0006" rayleigh_mass_per_s="40" rayleigh_stiffness_s="0" surface="meshes/disk_right.obj" radius_edge_ratio="2" preserve_surface="true">
       <mooney_rivlin c1_pa="900000" c2_pa="900" bulk_modulus_pa="90000000"/>
     </disk>
     <cartilage name="cartilage_mandible_left" body="mandible" mesh="meshes/condyle_left.obj" kind="articular" thickness="0.4" youngs_modulus_pa="2700000" poissons_ratio="0.49" damping_n_s_per_m="175"/>
@@ -233,37 +233,37 @@
     <disk_contact name="disk_right_mandible" disk="disk_right" cartilage="cartilage_mandible_right" area="shared"/>
     <disk_contact name="disk_right_skull" disk="disk_right" cartilage="cartilage_skull_right" area="shared"/>
     <disk_ligament name="anterior_left" disk="disk_left" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="4" initial_length="straight">
-      <attachment nodes="1064 876 970 969 1065 784 783 875 2058 2057 694 1063 695 1964 877 1963"/>
+      <attachment nodes="785 786 882 693 881 692 883 980 979 787 784 694 605 606 880 691"/>
       <anchor body="mandible" point="52.827772 37.917972 39.613027"/>
       <wrap_cylinder center="50.31907 42.4058 41.9905" axis="0.964280963 -0.248668436 -0.0912482" radius="4"/>
     </disk_ligament>
     <disk_ligament name="anterior_right" disk="disk_right" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="4" initial_length="straight">
-      <attachment nodes="1064 876 970 969 1065 784 783 875 2058 2057 694 1063 695 1964 877 1963"/>
+      <attachment nodes="785 786 882 693 881 692 883 980 979 787 784 694 605 606 880 691"/>
       <anchor body="mandible" point="-49.9944 40.204392 38.755645"/>
       <wrap_cylinder center="-49.88653 44.18151 39.94377" axis="0.987781609 0.103969227 0.116094328" radius="4"/>
     </disk_ligament>
     <disk_ligament name="posterior_left" disk="disk_left" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="7.5">
-      <attachment nodes="1017 829 922 923 1016 830 738 739 2010 2011 651 1018 828 650 921 924"/>
+      <attachment nodes="738 739 648 649 833 834 647 740 737 564 832 563 650 565 835 930"/>
       <anchor body="skull" point="55.33877 -3.137865 -0.504122"/>
     </disk_ligament>
     <disk_ligament name="posterior_right" disk="disk_right" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="7.5">
-      <attachment nodes="1017 829 922 923 1016 830 738 739 2010 2011 651 1018 828 650 921 924"/>
+      <attachment nodes="738 739 648 649 833 834 647 740 737 564 832 563 650 565 835 930"/>
       <anchor body="skull" point="-44.941075 -2.024094 -0.831066"/>
     </disk_ligament>
     <disk_ligament name="lateral_left" disk="disk_left" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="2.5">
-      <attachment nodes="993 899 806 1987 1894 716 994 900 1087 992 807 2080 1988 898 1986 717"/>
+      <attachment nodes="809 715 905 808 906 810 1003 716 907 1909 1813 714 807 626 904 1002"/>
       <anchor body="mandible" point="62.010512 38.702142 38.663712"/>
     </disk_ligament>
     <disk_ligament name="lateral_right" disk="disk_right" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="2.5">
-      <attachment nodes="946 2034 1040 1041 852 853 761 1941 945 1940 947 2035 2033 760 762 1849"/>
+      <attachment nodes="858 762 857 763 955 956 859 761 1862 671 954 856 764 1863 1861 672"/>
       <anchor body="mandible" point="-61.072439 42.816622 37.651865"/>
     </disk_ligament>
     <disk_ligament name="medial_left" disk="disk_left" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="1.9">
-      <attachment nodes="946 2034 1040 1041 852 853 761 1941 945 1940 947 2035 2033 760 762 1849"/>
+      <attachment nodes="858 762 857 763 955 956 859 761 1862 671 954 856 764 1863 1861 672"/>
       <anchor body="mandible" point="40.083312 44.135062 41.508687"/>
     </disk_ligament>
     <disk_ligament name="medial_right" disk="disk_right" stiffness_N_per_m="250000" damping_Ns_per_m="50" slack="1.9">
-      <attachment nodes="993 899 806 1987 1894 716 994 900 1087 992 807 2080 1988 898 1986 717"/>
+      <attachment nodes="809 715 905 808 906 810 1003 716 907 1909 1813 714 807 626 904 1002"/>
       <anchor body="mandible" point="-39.887439 47.141222 38.415645"/>
     </disk_ligament>
     <bite_plane name="BiteICP" stiffness="2000000" exponent="1" dissipation_s_per_m="2">

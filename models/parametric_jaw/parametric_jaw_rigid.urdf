@@ -219,11 +219,11 @@
       <point body="skull" point="-47.049736 1.4312215 -5.324311"/>
     </ligament>
     <tmj_contact name="tmj_left" side="left" stiffness="20000000000" exponent="1" dissipation_s_per_m="2">
-      <condyle body="mandible" center="51.06207 41.8215 42.209" radius="5.933763636"/>
+      <condyle body="mandible" center="51.06207 41.8215 42.209" radius="5.293138725"/>
       <articular_surface body="skull" mesh="meshes/fossa_left.obj"/>
     </tmj_contact>
     <tmj_contact name="tmj_right" side="right" stiffness="20000000000" exponent="1" dissipation_s_per_m="2">
-      <condyle body="mandible" center="-50.38293 44.3455 40.299" radius="5.933763636"/>
+      <condyle body="mandible" center="-50.38293 44.3455 40.299" radius="5.293138725"/>
       <articular_surface body="skull" mesh="meshes/fossa_right.obj"/>
     </tmj_contact>
     <bite_plane name="BiteICP" stiffness="2000000" exponent="1" dissipation_s_per_m="2">

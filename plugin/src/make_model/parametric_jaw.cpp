@@ -71,6 +71,12 @@ ParametricJawReport generateParametricJaw(const fs::path& out_dir, const Paramet
                               "; it must be a positive length",
                           "give the disk's largest tet edge in mm (about 0.3-0.5), or leave the option out");
   }
+  if (!(std::isfinite(options.disk_radius_edge_ratio) && options.disk_radius_edge_ratio >= 1)) {
+    throw fem::InputError("jawsim make-model parametric",
+                          "the disks' radius-edge ratio is " + std::to_string(options.disk_radius_edge_ratio) +
+                              "; TetGen needs at least 1",
+                          "give 1.2 to 2 (2 by default)");
+  }
   if (options.attachment_nodes < 3) {
     throw fem::InputError("jawsim make-model parametric", "a disk ligament needs at least 3 attachment nodes",
                           "give 3 or more");
@@ -152,6 +158,7 @@ ParametricJawReport generateParametricJaw(const fs::path& out_dir, const Paramet
           << "\" mass_kg=\"0.0006\" rayleigh_mass_per_s=\"40\" rayleigh_stiffness_s=\"0\" surface=\"meshes/disk_"
           << sides[s] << ".obj\"";
     if (options.disk_max_edge_mm > 0) disks << " max_edge_length=\"" << num(options.disk_max_edge_mm) << "\"";
+    disks << " radius_edge_ratio=\"" << num(options.disk_radius_edge_ratio) << "\" preserve_surface=\"true\"";
     disks << ">\n      <mooney_rivlin c1_pa=\"900000\" c2_pa=\"900\" bulk_modulus_pa=\"90000000\"/>\n    </disk>\n";
   }
   const std::string ef = "thickness=\"" + num(t.cartilage_thickness_mm) +
@@ -179,7 +186,7 @@ ParametricJawReport generateParametricJaw(const fs::path& out_dir, const Paramet
     if (kind == "posterior") target_local = Vector3d(0, g.disk_back_v_mm, 0);
     if (kind == "lateral") target_local = Vector3d(lateral * g.disk_half_width_mm, v0, 0);
     if (kind == "medial") target_local = Vector3d(-lateral * g.disk_half_width_mm, v0, 0);
-    target_local.z() = g.profile.height(target_local.y()) - t.clearance_mm;  // on the rim
+    target_local.z() = g.profile.height(target_local.x(), target_local.y()) - t.clearance_mm;  // on the rim
     const std::vector<int> nodes =
         findNearestVertices(g.disk_G_mm, g.origin_G_mm + target_local, options.attachment_nodes);
     disks << "    <disk_ligament name=\"" << ligament.name << "\" disk=\"disk_" << ligament.side

@@ -22,16 +22,22 @@ constexpr double kPostglenoidSlope_deg = 50.0;    ///< postglenoid process
 constexpr double kPostglenoidHeight_mm = 5.0;
 constexpr double kFossaBehindRoof_mm = 8.0;       ///< fossa mesh extent posterior of the roof
 constexpr double kFossaBeyondCrest_mm = 8.0;      ///< … and anterior of the crest (the opening path)
-constexpr double kFossaMarginMl_mm = 3.0;         ///< fossa half width = condyle half width + this
-constexpr double kDiskNarrowerMl_mm = 0.5;        ///< disk half width = condyle half width − this
-// Disk bands relative to the roof (local v): the posterior band under the roof, the intermediate
-// zone on the eminence's posterior slope, the anterior band under the crest.
+constexpr double kFossaMarginMl_mm = 2.5;         ///< fossa half width = condyle half width + this
+constexpr double kDomeMarginMl_mm = 3.5;          ///< A_f = A + this: the dome's mediolateral semi-axis
+constexpr double kDomeDepthOverCondyle_mm = 3.0;  ///< C_f = C + this: the dome's depth
+constexpr double kDiskWiderMl_mm = 0.0;           ///< disk half width = condyle half width + this
+constexpr double kFillBeyondBand_mm = 0.0;        ///< the disk fills joint space up to t(v) + this …
+// (filling wider joint space, 1 mm / 2 mm or 0.3 / 0.8 mm, was measured to fail the opening
+// earlier: a conforming lower face chatters against the rotating condyle; models/README.md)
+constexpr double kFadeBeyondBand_mm = 0.3;        ///< … and keeps t(v) where it is wider than t(v) + this
+// Disk bands relative to the roof (local v): the posterior band under the roof, the anterior band
+// on the eminence's slope in front of the condyle; the intermediate zone is where the filled joint
+// space between them is thinnest (solved).
 constexpr double kPosteriorBandFromRoof_mm = -0.5;
-constexpr double kIntermediateFromRoof_mm = -4.5;
 constexpr double kAnteriorBandFromRoof_mm = -8.0;
 constexpr double kDiskBackFromRoof_mm = 2.5;
 constexpr double kDiskFrontFromRoof_mm = -10.5;
-constexpr double kRimStart = 0.7;             ///< the rim rounds off over the outer 30 % of the footprint
+constexpr double kRimStart = 0.85;            ///< the rim rounds off over the outer 15 % of the footprint
 constexpr double kCondyleCapAngle_deg = 80.0; ///< ϑmax of the condyle cap
 
 void requireFinitePositive(double value, const char* option, const std::string& fix) {
@@ -195,6 +201,26 @@ FossaProfile::FossaProfile(const TmjShapeOptions& o, double roof_v_mm, double ro
   anterior_ = makeRamp(o.eminence_slope_deg, o.eminence_height_mm, kRoofRamp_mm, kCrestRamp_mm);
   anterior_length_ = anterior_.a1 + anterior_.m + anterior_.a2;
   posterior_ = makeRamp(kPostglenoidSlope_deg, kPostglenoidHeight_mm, kRoofRamp_mm, kCrestRamp_mm);
+  dome_half_width_ = o.condyle_width_mm / 2 + kDomeMarginMl_mm;
+  dome_depth_ = o.condyle_height_mm + kDomeDepthOverCondyle_mm;
+}
+
+double FossaProfile::calcDomeDrop(double u) const {
+  const double x = std::min(std::abs(u) / dome_half_width_, 0.999);
+  return dome_depth_ * (1 - std::sqrt(1 - x * x));
+}
+
+double FossaProfile::calcDomeSlope(double u) const {
+  const double x = std::min(std::abs(u) / dome_half_width_, 0.999);
+  const double magnitude = dome_depth_ * x / (dome_half_width_ * std::sqrt(1 - x * x));
+  return u < 0 ? -magnitude : magnitude;
+}
+
+double FossaProfile::height(double u, double v) const { return height(v) - calcDomeDrop(u); }
+
+Eigen::Vector3d FossaProfile::calcNormalDown(double u, double v) const {
+  // w = F(v) − D(u): an upward normal is (D'(u), −F'(v), 1); down is its negative.
+  return Eigen::Vector3d(-calcDomeSlope(u), slope(v), -1).normalized();
 }
 
 double FossaProfile::height(double v) const {
@@ -258,19 +284,97 @@ TmjGeometry buildTmjGeometry(const std::string& side, const Vector3d& top_G, con
     g.condyle_G_mm = toMesh(vertices, triangles);
   }
 
-  // --- the fossa profile and the disk's layout (local v) -------------------------------------
-  FossaProfile profile(o, kRoofBehindCondyleTop_mm, 0.0);
+  // --- the joint space: the distance along the fossa's normal from the disk's top to the
+  // condyle offset by c (the ellipsoid A + c, B + c, C + c; the cap only), +∞ where the ray misses.
+  const double Ac = A + o.clearance_mm, Bc = B + o.clearance_mm, Cc = C + o.clearance_mm;
+  const double cap_cos = std::cos(cap);
+  const auto calcFill = [&](const Vector3d& from, const Vector3d& direction) {
+    const Vector3d scale(1 / Ac, 1 / Bc, 1 / Cc);
+    const Vector3d P = (from - Vector3d(0, 0, -C)).cwiseProduct(scale), D = direction.cwiseProduct(scale);
+    const double a = D.squaredNorm(), b = P.dot(D), c = P.squaredNorm() - 1;
+    if (c <= 0) return 0.0;  // the top is inside the condyle: no joint space
+    const double discriminant = b * b - a * c;
+    if (discriminant < 0) return std::numeric_limits<double>::infinity();
+    const double t = (-b - std::sqrt(discriminant)) / a;
+    if (t < 0) return std::numeric_limits<double>::infinity();
+    const Vector3d hit = P + t * D;  // on the unit sphere: hit.z() = cos ϑ
+    return hit.z() >= cap_cos ? t : std::numeric_limits<double>::infinity();
+  };
+  // The disk's top at a footprint point (u, v): the fossa offset by c along its normal.
+  const auto topAt = [&](const FossaProfile& p, double u, double v) {
+    return Vector3d(Vector3d(u, v, p.height(u, v)) + o.clearance_mm * p.calcNormalDown(u, v));
+  };
+  const auto fillAt = [&](const FossaProfile& p, double u, double v) {
+    return calcFill(topAt(p, u, v), p.calcNormalDown(u, v));
+  };
+
+  // --- the fossa's placement over the condyle: the roof height R makes the filled thickness under
+  // the posterior band the posterior band's; the roof's anteroposterior position makes the least
+  // filled thickness between the bands the intermediate zone's (both by bisection).
+  const auto solveRoofHeight = [&](double roof_v) {
+    FossaProfile p(o, roof_v, 0.0);
+    double lo = 0, hi = 30;
+    for (int k = 0; k < 100; ++k) {
+      p.setRoofW((lo + hi) / 2);
+      (fillAt(p, 0, roof_v + kPosteriorBandFromRoof_mm) < o.disk_posterior_band_mm ? lo : hi) = (lo + hi) / 2;
+    }
+    p.setRoofW((lo + hi) / 2);
+    return p;
+  };
+  struct Thinnest {
+    double v = 0, thickness = std::numeric_limits<double>::infinity();
+  };
+  const auto findThinnest = [&](const FossaProfile& p) {
+    Thinnest thinnest;
+    const double from = p.getRoofV() + kPosteriorBandFromRoof_mm, to = p.getRoofV() + kAnteriorBandFromRoof_mm;
+    for (double v = from; v >= to; v -= 0.005) {
+      const double t = fillAt(p, 0, v);
+      if (t < thinnest.thickness) thinnest = {v, t};
+    }
+    return thinnest;
+  };
+  double back = 6.0, front = -2.0;  // roof v: posterior (a thinner intermediate zone) … anterior
+  if (!(findThinnest(solveRoofHeight(back)).thickness < o.disk_intermediate_mm &&
+        findThinnest(solveRoofHeight(front)).thickness > o.disk_intermediate_mm)) {
+    throw fem::InputError("jawsim make-model parametric",
+                          "no fossa position over the condyle gives a filled joint space with a posterior band of " +
+                              std::to_string(o.disk_posterior_band_mm) + " mm and an intermediate zone of " +
+                              std::to_string(o.disk_intermediate_mm) + " mm (--disk-posterior-band-mm, "
+                              "--disk-intermediate-mm) under this eminence",
+                          "give band figures nearer the defaults (posterior 3, intermediate 1 mm) or change "
+                          "--eminence-slope-deg / --eminence-height-mm");
+  }
+  for (int k = 0; k < 40; ++k) {
+    const double mid = (back + front) / 2;
+    (findThinnest(solveRoofHeight(mid)).thickness < o.disk_intermediate_mm ? back : front) = mid;
+  }
+  const FossaProfile profile = solveRoofHeight((back + front) / 2);
   const double roof = profile.getRoofV();
+  const Thinnest thinnest = findThinnest(profile);
   g.posterior_band_v_mm = roof + kPosteriorBandFromRoof_mm;
-  g.intermediate_v_mm = roof + kIntermediateFromRoof_mm;
+  g.intermediate_v_mm = thinnest.v;
   g.anterior_band_v_mm = roof + kAnteriorBandFromRoof_mm;
+  if (!(g.intermediate_v_mm < g.posterior_band_v_mm - 0.5 && g.intermediate_v_mm > g.anterior_band_v_mm + 0.5)) {
+    throw fem::InputError("jawsim make-model parametric",
+                          "the thinnest point of the filled joint space lies at a band, not between them: the disk "
+                          "would not be biconcave",
+                          "give band figures nearer the defaults (posterior 3, intermediate 1, anterior 2 mm)");
+  }
   g.disk_back_v_mm = roof + kDiskBackFromRoof_mm;
   g.disk_front_v_mm = roof + kDiskFrontFromRoof_mm;
-  g.disk_half_width_mm = A - kDiskNarrowerMl_mm;
+  g.disk_half_width_mm = A + kDiskWiderMl_mm;
   const double knot_v[3] = {g.posterior_band_v_mm, g.intermediate_v_mm, g.anterior_band_v_mm};
   const double knot_t[3] = {o.disk_posterior_band_mm, o.disk_intermediate_mm, o.disk_anterior_band_mm};
+  // The disk's thickness at (u, v): the filled joint space, fading to the band profile t(v).
+  const auto thicknessAt = [&](double u, double v) {
+    const double designed = bandThickness(v, knot_v, knot_t), fill = fillAt(profile, u, v);
+    if (!std::isfinite(fill)) return designed;
+    const double s = std::clamp((fill - designed - kFillBeyondBand_mm) / (kFadeBeyondBand_mm - kFillBeyondBand_mm), 0.0, 1.0);
+    const double w = 1 - s * s * (3 - 2 * s);  // smoothstep: 1 → fill, 0 → designed
+    return std::min(fill, designed + w * (fill - designed));
+  };
 
-  // --- disk: rings over the elliptic footprint, top (fossa − c) and bottom --------------------
+  // --- disk: rings over the elliptic footprint, top and bottom --------------------------------
   std::vector<Vector3d> disk;
   std::vector<Vector2d> param;
   std::vector<Eigen::Vector3i> top_triangles, bottom_triangles;
@@ -289,26 +393,19 @@ TmjGeometry buildTmjGeometry(const std::string& side, const Vector3d& top_G, con
     const double psi = kPi / 2 * j / rim_rings;
     specs.push_back({kRimStart + (1 - kRimStart) * std::sin(psi), j == rim_rings ? 0.0 : std::cos(psi)});
   }
-  // Local (u, v, top w, drop) of a footprint point at (rho, phi); w of the top with roof at 0.
-  const auto topPoint = [&](double rho, double phi) {
+  // A disk surface point over the footprint point (rho, phi): the top (pass 0) or the bottom
+  // (pass 1), the rim rounded symmetrically about the mid-thickness by the taper τ.
+  const auto diskPoint = [&](double rho, double phi, double taper, int pass) {
     const double u = Wd * rho * std::cos(phi), v = v0 + Bd * rho * std::sin(phi);
-    return Vector3d(u, v, profile.height(v) - o.clearance_mm);
+    const double T = thicknessAt(u, v);
+    const double along = pass == 0 ? T * (1 - taper) / 2 : T * (1 + taper) / 2;
+    return Vector3d(topAt(profile, u, v) + along * profile.calcNormalDown(u, v));
   };
-  // The bottom under a top point: along the fossa's normal (down, into the joint) by the band
-  // thickness times the rim taper, so that the thickness measured normal to the top is t.
-  const auto bottomOf = [&](const Vector3d& top_point, double taper) {
-    const double v = top_point.y();
-    const Vector3d normal_down = Vector3d(0, profile.slope(v), -1).normalized();
-    return Vector3d(top_point + bandThickness(v, knot_v, knot_t) * taper * normal_down);
-  };
-  // Top: centre and rings; the rim ring is shared with the bottom.
   Rings top, bottom;
   for (int pass = 0; pass < 2; ++pass) {  // 0: top, 1: bottom
     Rings& r = pass == 0 ? top : bottom;
     const int centre = static_cast<int>(disk.size());
-    Vector3d p = topPoint(0, 0);
-    if (pass == 1) p = bottomOf(p, 1.0);
-    disk.push_back(p);
+    disk.push_back(diskPoint(0, 0, 1.0, pass));
     param.push_back(Vector2d::Zero());
     r.index.push_back({centre});
     r.angle.push_back({0});
@@ -324,10 +421,8 @@ TmjGeometry buildTmjGeometry(const std::string& side, const Vector3d& top_G, con
           index.push_back(top.index.back()[i]);  // shared rim
           continue;
         }
-        Vector3d q = topPoint(specs[k].rho, phi);
-        if (pass == 1) q = bottomOf(q, specs[k].taper);
         index.push_back(static_cast<int>(disk.size()));
-        disk.push_back(q);
+        disk.push_back(diskPoint(specs[k].rho, phi, specs[k].taper, pass));
         param.push_back(Vector2d(specs[k].rho * std::cos(phi), specs[k].rho * std::sin(phi)));
       }
       zipRings(r.index.back(), r.angle.back(), index, angle, pass == 0 ? &top_triangles : &bottom_triangles);
@@ -340,23 +435,12 @@ TmjGeometry buildTmjGeometry(const std::string& side, const Vector3d& top_G, con
   std::vector<Eigen::Vector3i> triangles = top_triangles;
   triangles.insert(triangles.end(), bottom_triangles.begin(), bottom_triangles.end());
 
-  // --- placement: lower the fossa and the disk until the disk bottom is c above the condyle ---
-  // (vertically, at the closest vertex; the bottom vertices are those not on the top)
-  double lift = -std::numeric_limits<double>::infinity();
+  // --- the disk bottom's least vertical gap above the condyle cap (≈ c) -----------------------
+  g.min_vertical_gap_condyle_mm = std::numeric_limits<double>::infinity();
   const int first_bottom = bottom.index.front().front();
   for (int k = first_bottom; k < static_cast<int>(disk.size()); ++k) {
     const double h = condyleHeight(disk[k].x(), disk[k].y());
-    if (std::isfinite(h)) lift = std::max(lift, h + o.clearance_mm - disk[k].z());
-  }
-  if (!std::isfinite(lift)) lift = 0;
-  profile.setRoofW(lift);
-  g.min_vertical_gap_condyle_mm = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < static_cast<int>(disk.size()); ++k) {
-    disk[k].z() += lift;
-    if (k >= first_bottom) {
-      const double h = condyleHeight(disk[k].x(), disk[k].y());
-      if (std::isfinite(h)) g.min_vertical_gap_condyle_mm = std::min(g.min_vertical_gap_condyle_mm, disk[k].z() - h);
-    }
+    if (std::isfinite(h)) g.min_vertical_gap_condyle_mm = std::min(g.min_vertical_gap_condyle_mm, disk[k].z() - h);
   }
   for (Vector3d& p : disk) p += top_G;
   g.disk_G_mm = toMesh(disk, triangles);
@@ -374,7 +458,7 @@ TmjGeometry buildTmjGeometry(const std::string& side, const Vector3d& top_G, con
       const double v = v_min + (v_max - v_min) * j / nv;
       for (int i = 0; i <= nu; ++i) {
         const double u = -half + 2 * half * i / nu;
-        vertices.push_back(top_G + Vector3d(u, v, profile.height(v)));
+        vertices.push_back(top_G + Vector3d(u, v, profile.height(u, v)));
         uv.push_back(Vector2d(u, v));
       }
     }

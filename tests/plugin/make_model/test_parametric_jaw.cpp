@@ -1,8 +1,9 @@
 // The parametric jaw as generated and committed: models/parametric_jaw/ equals a fresh generation
 // with the default options, loads and validates (24 muscles in the lineage's groups, 6-8k tets per
-// disk, no disk node inside a cartilage layer), and the first 20 ms of the maximum-opening scenario
-// run on it through the runner without a step cut, the gap increasing and the contact pressures
-// finite and non-negative. Needs nothing from ../shared.
+// disk, no disk node inside a cartilage layer), and the first 0.2 s of the maximum-opening scenario
+// run on it through the runner without a step cut, the gap increasing, the contact pressures
+// finite and non-negative and the disks carried along with the condyles. Needs nothing from
+// ../shared.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -12,6 +13,8 @@
 #include <string>
 
 #include "jawsim/fem_disk/core/error.h"
+#include "jawsim/fem_disk/io/pvd_io.h"
+#include "jawsim/fem_disk/io/vtu_io.h"
 #include "jawsim/plugin/cli/cli.h"
 #include "jawsim/plugin/make_model/parametric_jaw.h"
 #include "jawsim/plugin/model/model_loader.h"
@@ -134,13 +137,32 @@ TEST(ParametricJaw, ValidateAcceptsBothVariantsAndTheCommandNamesABadOption) {
   EXPECT_FALSE(fs::exists(outDir("bad") / "parametric_jaw.urdf"));
 }
 
-TEST(ParametricJaw, TheFirst20MsOfOpeningRunWithoutACut) {
+/// The mean of a .vtu frame's point field `displacement_m` [m].
+Eigen::Vector3d calcMeanDisplacement(const fs::path& vtu) {
+  jawsim::fem::VtuFields fields;
+  jawsim::fem::readVtu(vtu.string(), &fields);
+  for (const jawsim::fem::FieldData& field : fields.point_data) {
+    if (field.name != "displacement_m") continue;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    const size_t n = field.values.size() / 3;
+    for (size_t i = 0; i < n; ++i) sum += Eigen::Vector3d(field.values[3 * i], field.values[3 * i + 1], field.values[3 * i + 2]);
+    return sum / static_cast<double>(n);
+  }
+  ADD_FAILURE() << vtu << " has no displacement_m";
+  return Eigen::Vector3d::Constant(NAN);
+}
+
+// The first 0.2 s of maximum opening (the gap reaches about 25 mm, the condyles move about 5 mm
+// forward and 4 mm down the eminences) at h = 1 ms without a step cut: penetration below the layer
+// thickness, the gap non-decreasing, pressures finite, and each disk carried along with its
+// condyle (its mean displacement within 2 mm of the condyle's in every 50 ms frame).
+TEST(ParametricJaw, TheFirst200MsOfOpeningRunWithoutACutAndTheDisksStayInTheJoints) {
   jawsim::plugin::scenario::Scenario scenario =
       jawsim::plugin::scenario::readScenario(fs::path(JAWSIM_SOURCE_DIR) / "scenarios/open.xml");
-  scenario.duration_s = 0.02;
+  scenario.duration_s = 0.2;
   jawsim::plugin::run::RunOptions options;
   options.model_file = committedUrdf();
-  options.out_dir = outDir("open_20ms");
+  options.out_dir = outDir("open_200ms");
   fs::remove_all(options.out_dir);
   const jawsim::plugin::run::RunResult result = jawsim::plugin::run::runScenario(scenario, options);
   ASSERT_TRUE(result.completed) << result.summary.find("error")->asString();
@@ -148,7 +170,7 @@ TEST(ParametricJaw, TheFirst20MsOfOpeningRunWithoutACut) {
   const double pressure = result.summary.find("peak_contact_pressure_pa")->asNumber();
   EXPECT_TRUE(std::isfinite(pressure) && pressure >= 0) << pressure;
   EXPECT_LT(result.summary.find("max_disk_penetration_m")->asNumber(), 0.4e-3);
-  // The gap grows: non-decreasing over the samples, and open by the end.
+  // The gap grows: non-decreasing over the samples, and well open by the end.
   const auto states = jawsim::plugin::output::readStoFile(options.out_dir / "states.sto");
   const int gap = states.findColumn("interincisal_gap_m");
   ASSERT_GE(gap, 0);
@@ -156,12 +178,35 @@ TEST(ParametricJaw, TheFirst20MsOfOpeningRunWithoutACut) {
   for (int r = 1; r < states.numRows(); ++r) {
     EXPECT_GE(states.rows[r][gap], states.rows[r - 1][gap] - 1e-7) << "row " << r;
   }
-  EXPECT_GT(states.rows.back()[gap], 1e-4);
+  EXPECT_GT(states.rows.back()[gap], 10e-3);
   const auto contact = jawsim::plugin::output::readStoFile(options.out_dir / "contact.sto");
   for (const char* name : {"disk_left_mandible", "disk_left_skull", "disk_right_mandible", "disk_right_skull"}) {
     const int column = contact.findColumn(std::string(name) + "_peak_pressure_pa");
     ASSERT_GE(column, 0) << name;
     for (const auto& row : contact.rows) EXPECT_TRUE(std::isfinite(row[column]) && row[column] >= 0) << name;
+  }
+  // The disks go along with the condyles: the condyle marker's displacement (states.sto) at each
+  // disk frame's time against the disk's mean node displacement.
+  for (const char* side : {"left", "right"}) {
+    const int cx = states.findColumn(std::string("condyle_") + side + "_x_m");
+    ASSERT_GE(cx, 0) << side;
+    const Eigen::Vector3d start(states.rows.front()[cx], states.rows.front()[cx + 1], states.rows.front()[cx + 2]);
+    const auto frames = jawsim::fem::readPvd((options.out_dir / (std::string("disk_") + side + ".pvd")).string());
+    ASSERT_GE(frames.size(), 4u) << side;
+    double travel = 0;
+    for (const auto& frame : frames) {
+      int row = 0;  // the states row nearest the frame's time
+      for (int r = 0; r < states.numRows(); ++r) {
+        if (std::abs(states.rows[r][0] - frame.time_s) < std::abs(states.rows[row][0] - frame.time_s)) row = r;
+      }
+      const Eigen::Vector3d condyle =
+          Eigen::Vector3d(states.rows[row][cx], states.rows[row][cx + 1], states.rows[row][cx + 2]) - start;
+      const Eigen::Vector3d disk = calcMeanDisplacement(options.out_dir / frame.file);
+      travel = std::max(travel, condyle.norm());
+      EXPECT_LT((disk - condyle).norm(), 2e-3)
+          << side << " at t = " << frame.time_s << ": disk " << disk.transpose() << ", condyle " << condyle.transpose();
+    }
+    EXPECT_GT(travel, 3e-3) << side;  // the condyle did move down the eminence
   }
 }
 

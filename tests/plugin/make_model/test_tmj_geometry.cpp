@@ -27,7 +27,11 @@ TmjGeometry buildLeft(const TmjShapeOptions& options = {}) {
   return buildTmjGeometry("left", getLineageJawData().condyle_top_left_mm, options);
 }
 
-/// The eminence measured on the fossa mesh near the midline (|u| < 2 mm): the steepest facet
+/// Half width of the midline strip the eminence is measured in [mm] (the fossa's mediolateral
+/// dome drops 0.001 mm there).
+constexpr double kMidline_mm = 0.25;
+
+/// The eminence measured on the fossa mesh on the midline (|u| ≤ kMidline_mm): the steepest facet
 /// angle anterior of the roof [deg], and the roof-to-crest drop [mm] (highest vertex minus the
 /// lowest anterior of the roof).
 struct Eminence {
@@ -39,23 +43,23 @@ Eminence measureEminence(const TmjGeometry& g) {
   const auto& m = g.fossa_G_mm;
   for (int v = 0; v < m.numVertices(); ++v) {
     const Vector3d p = m.vertices.col(v) - g.origin_G_mm;
-    if (std::abs(p.x()) > 2) continue;
+    if (std::abs(p.x()) > kMidline_mm) continue;
     top = std::max(top, p.z());
   }
   // the roof's v: where the highest midline vertex is
   double roof_v = 0;
   for (int v = 0; v < m.numVertices(); ++v) {
     const Vector3d p = m.vertices.col(v) - g.origin_G_mm;
-    if (std::abs(p.x()) <= 2 && p.z() == top) roof_v = p.y();
+    if (std::abs(p.x()) <= kMidline_mm && p.z() == top) roof_v = p.y();
   }
   for (int v = 0; v < m.numVertices(); ++v) {
     const Vector3d p = m.vertices.col(v) - g.origin_G_mm;
-    if (std::abs(p.x()) <= 2 && p.y() < roof_v) crest = std::min(crest, p.z());
+    if (std::abs(p.x()) <= kMidline_mm && p.y() < roof_v) crest = std::min(crest, p.z());
   }
   for (int t = 0; t < m.numTriangles(); ++t) {
     const Vector3d c = (m.vertices.col(m.triangles(0, t)) + m.vertices.col(m.triangles(1, t)) +
                         m.vertices.col(m.triangles(2, t))) / 3 - g.origin_G_mm;
-    if (std::abs(c.x()) > 2 || c.y() > roof_v) continue;
+    if (std::abs(c.x()) > kMidline_mm || c.y() > roof_v) continue;
     const Vector3d n = make_model_test::calcTriangleNormal(m, t);
     e.slope_deg = std::max(e.slope_deg, std::acos(std::min(1.0, std::abs(n.z()))) * 180 / kPi);
   }
@@ -128,6 +132,69 @@ TEST(TmjGeometry, TheDiskIsAClosedSurfaceClearOfBothArticularFaces) {
       EXPECT_LT(nearest, 0.05) << side;
     }
   }
+}
+
+TEST(TmjGeometry, TheFossaIsADomeOverTheCondylesPoles) {
+  // Over the condyle's medial and lateral poles (|u| = 8.5-10 mm, within 1 mm of the condyle
+  // top anteroposteriorly) the fossa's facets face the midline and are inclined at least 20° (23.7° measured)
+  // mediolaterally, and the fossa there lies at least 1.5 mm below its midline: a dome that holds
+  // the condyle sideways.
+  const TmjGeometry g = buildLeft();
+  const auto& m = g.fossa_G_mm;
+  int facets = 0;
+  double least_ml_deg = 90;
+  for (int t = 0; t < m.numTriangles(); ++t) {
+    const Vector3d c = (m.vertices.col(m.triangles(0, t)) + m.vertices.col(m.triangles(1, t)) +
+                        m.vertices.col(m.triangles(2, t))) / 3 - g.origin_G_mm;
+    if (std::abs(c.x()) < 8.5 || std::abs(c.x()) > 10 || std::abs(c.y()) > 1) continue;
+    const Vector3d n = make_model_test::calcTriangleNormal(m, t);  // into the joint: down
+    ++facets;
+    EXPECT_LT(n.z(), 0);
+    EXPECT_LT(n.x() * c.x(), 0) << "facet at u = " << c.x() << " faces away from the midline";
+    least_ml_deg = std::min(least_ml_deg, std::atan2(std::abs(n.x()), std::abs(n.z())) * 180 / kPi);
+  }
+  std::printf("fossa over the poles: %d facets, mediolateral inclination at least %.1f deg\n", facets, least_ml_deg);
+  EXPECT_GT(facets, 20);
+  EXPECT_GT(least_ml_deg, 20.0);
+  const double midline = make_model_test::calcRayHits(m, g.origin_G_mm + Vector3d(0, 0, 20), Vector3d(0, 0, -1)).at(0);
+  for (const double u : {-9.0, 9.0}) {
+    const double pole = make_model_test::calcRayHits(m, g.origin_G_mm + Vector3d(u, 0, 20), Vector3d(0, 0, -1)).at(0);
+    EXPECT_GT(pole - midline, 1.5) << u;
+  }
+}
+
+TEST(TmjGeometry, TheDiskFollowsTheFossaAndSitsOnTheCondyle) {
+  // Vertical rays over the condyle's articular top (polar angle ≤ 50°): the disk's top lies within
+  // 0.15 mm of the fossa everywhere (the clearance 0.04 mm along the normal; more where the rounded
+  // rim nose lies over the condyle), and its bottom within 0.1 mm of the condyle on most of them (where the designed thickness reaches the
+  // condyle it is clamped to it), nowhere inside it.
+  const TmjGeometry g = buildLeft();
+  const TmjShapeOptions o;
+  const double A = o.condyle_width_mm / 2, B = o.condyle_depth_mm / 2, limit = std::sin(50 * kPi / 180);
+  double worst_top = 0;
+  int rays = 0, seated = 0;
+  for (double u = -A; u <= A; u += 0.37) {
+    for (double v = -B; v <= B; v += 0.29) {
+      if ((u / A) * (u / A) + (v / B) * (v / B) > limit * limit) continue;
+      const Vector3d from = g.origin_G_mm + Vector3d(u, v, 20), down(0, 0, -1);
+      const std::vector<double> fossa = make_model_test::calcRayHits(g.fossa_G_mm, from, down);
+      const std::vector<double> disk = make_model_test::calcRayHits(g.disk_G_mm, from, down);
+      const std::vector<double> condyle = make_model_test::calcRayHits(g.condyle_G_mm, from, down);
+      ASSERT_EQ(fossa.size(), 1u) << u << ", " << v;
+      ASSERT_EQ(disk.size(), 2u) << u << ", " << v;
+      ASSERT_EQ(condyle.size(), 1u) << u << ", " << v;
+      ASSERT_LT(fossa[0], disk[0]);
+      ASSERT_LT(disk[1], condyle[0]);
+      worst_top = std::max(worst_top, disk[0] - fossa[0]);
+      if (condyle[0] - disk[1] < 0.1) ++seated;
+      ++rays;
+    }
+  }
+  std::printf("disk over the condyle (%d rays): top at most %.4f mm below the fossa, bottom within 0.1 mm of the "
+              "condyle on %d rays\n", rays, worst_top, seated);
+  EXPECT_GT(rays, 500);
+  EXPECT_LT(worst_top, 0.15);
+  EXPECT_GT(seated, rays * 7 / 10);  // 627 of 780 measured
 }
 
 TEST(TmjGeometry, OptionsChangeTheMeasuredGeometry) {

@@ -18,9 +18,14 @@ namespace jawsim::plugin::make_model {
 /// The generator's options (the command line's). Defaults are the figures of issue 5.
 struct ParametricJawOptions {
   TmjShapeOptions tmj;               ///< both joints
-  /// `<disk max_edge_length>` [mm] (TetGen -a, a volume bound); ≤ 0: none (TetGen -pQ, the
-  /// surface sets the mesh, about 7k tets per disk with the default spacing).
+  /// `<disk max_edge_length>` [mm] (TetGen -a, a volume bound); ≤ 0: none (the surface and the
+  /// radius-edge bound set the mesh, about 6k tets per disk with the default spacing).
   double disk_max_edge_mm = 0;
+  /// `<disk radius_edge_ratio>` (TetGen -q) with `preserve_surface="true"` (-Y): interior points
+  /// are added until the tets' radius-edge ratio is at most this, the surface (FEM node i = vertex
+  /// i) is kept. Without it (TetGen -pQ) the thick, curved disk is filled with flat tets spanning
+  /// four surface nodes, which invert under the first conforming contact.
+  double disk_radius_edge_ratio = 2.0;
   /// Disk-ligament attachments: this many disk surface vertices nearest the ligament's target
   /// point on the disk rim, uniformly weighted.
   int attachment_nodes = 16;

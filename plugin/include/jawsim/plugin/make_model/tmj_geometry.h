@@ -13,18 +13,28 @@
 /// Construction (docs in models/README.md):
 ///  - condyle: the cap ϑ ≤ ϑmax of the ellipsoid with semi-axes (A, B, C) = (width/2, depth/2,
 ///    height) centred at (0, 0, −C), its normals outward (into the joint);
-///  - fossa: w = F(v) for |u| ≤ fossa half width; F has its roof (highest point) at v = v_r
-///    (posterior of the condyle top) and falls anteriorly by the eminence height H along a
+///  - fossa: w = F(v) − D(u) for |u| ≤ fossa half width. F, the midline's sagittal profile, has
+///    its roof (highest point) at v = v_r and falls anteriorly by the eminence height H along a
 ///    slope that rises linearly from 0 over a1, stays at the eminence slope θ, and falls back to 0
 ///    over a2 (so θ is the steepest angle of the posterior slope and H the roof-to-crest drop),
-///    then stays at the crest level; posteriorly it falls as the postglenoid process. Normals
+///    then stays at the crest level; posteriorly it falls as the postglenoid process. D is the
+///    mediolateral dome, D(u) = C_f (1 − √(1 − (u/A_f)²)) with A_f = A + 3.5 mm and
+///    C_f = C + 3 mm, close to the condyle's own mediolateral section offset by the joint space,
+///    so the fossa arches over the condyle's medial and lateral poles (inclined 23-30° over them)
+///    and the eminence is a saddle (convex anteroposteriorly, concave mediolaterally). Normals
 ///    point down, into the joint;
-///  - disk: over an elliptic footprint under the fossa, its top is the fossa lowered by the
-///    clearance c, its bottom lies below it along the fossa's normal by the thickness profile
-///    t(v) (so t is the thickness measured normal to the top), through the three bands (cosine interpolation, flat at each
-///    band), with a rounded rim (a quarter ellipse over the outer 30 % of the footprint). The
-///    fossa and the disk are then lowered together until the disk bottom is c above the condyle
-///    at its closest point (vertically), so the disk touches neither layer at the start;
+///  - disk: over an elliptic footprint under the fossa, its top is the fossa offset by the
+///    clearance c along the fossa's normal; its bottom lies below the top along that normal by a
+///    thickness T(u, v): the designed band thickness t(v) (the three bands, cosine interpolation,
+///    flat at each band), clamped to the joint space where t(v) would reach into the condyle (the
+///    distance along the normal from the top to the condyle offset by c, the ellipsoid with
+///    semi-axes A + c, B + c, C + c), so the lower face sits on the condyle there; fading back to
+///    t(v) over 0.3 mm of wider joint space. (Filling wider joint space as well was measured to make
+///    the opening fail earlier.) The fossa's roof height and its anteroposterior position over the
+///    condyle are solved so that the joint space is the posterior band under the roof and the
+///    intermediate zone at its thinnest point between the bands. The rim is
+///    rounded symmetrically (top and bottom meet at the mid-thickness along a quarter ellipse over
+///    the outer 15 % of the footprint), so its nose is as thick as the joint space there;
 ///  - the articular surfaces ARE the cartilage layers' articular faces; the layers (thickness h)
 ///    lie behind them, on the bone side.
 
@@ -56,13 +66,20 @@ struct TmjShapeOptions {
 /// the fix for a non-finite or out-of-range value, or a disk that would not be biconcave.
 void validateTmjShape(const TmjShapeOptions& options);
 
-/// The sagittal profile of the fossa and eminence in the local frame [mm]: w = height(v).
+/// The fossa and eminence surface in the local frame [mm]: w = height(u, v) = F(v) − D(u), the
+/// sagittal profile F (the midline, u = 0) less the mediolateral dome D.
 class FossaProfile {
  public:
   FossaProfile() = default;
   FossaProfile(const TmjShapeOptions& options, double roof_v_mm, double roof_w_mm);
-  double height(double v) const;   ///< w of the fossa at v
+  double height(double v) const;   ///< w of the fossa on the midline (u = 0) at v: F(v)
   double slope(double v) const;    ///< dF/dv
+  double height(double u, double v) const;       ///< w of the fossa at (u, v): F(v) − D(u)
+  double calcDomeDrop(double u) const;           ///< D(u) ≥ 0, the mediolateral dome's drop at u
+  double calcDomeSlope(double u) const;          ///< dD/du
+  /// The fossa's unit normal at (u, v), pointing down into the joint.
+  Eigen::Vector3d calcNormalDown(double u, double v) const;
+  double getDomeHalfWidth() const { return dome_half_width_; }  ///< A_f [mm]
   double getRoofV() const { return roof_v_; }
   double getRoofW() const { return roof_w_; }
   double getCrestV() const { return roof_v_ - anterior_length_; }  ///< where the slope ends
@@ -76,6 +93,7 @@ class FossaProfile {
   };
   static Ramp makeRamp(double angle_deg, double height, double a1, double a2);
   double roof_v_ = 0, roof_w_ = 0, anterior_length_ = 0;
+  double dome_half_width_ = 1e9, dome_depth_ = 0;  // A_f, C_f
   Ramp anterior_, posterior_;
 };
 
@@ -90,7 +108,7 @@ struct TmjGeometry {
   double posterior_band_v_mm = 0, intermediate_v_mm = 0, anterior_band_v_mm = 0;  ///< local v of the bands
   double disk_front_v_mm = 0, disk_back_v_mm = 0, disk_half_width_mm = 0;
   FossaProfile profile;                   ///< local frame, after placement
-  double min_vertical_gap_condyle_mm = 0; ///< disk bottom above the condyle (= clearance)
+  double min_vertical_gap_condyle_mm = 0; ///< disk bottom above the condyle cap, least (≈ clearance)
 };
 
 /// Builds the joint whose condyle top is `condyle_top_G_mm` (see the file comment).
