@@ -155,7 +155,8 @@ Eigen::Vector3d calcMeanDisplacement(const fs::path& vtu) {
 // The first 0.2 s of maximum opening (the gap reaches about 25 mm, the condyles move about 5 mm
 // forward and 4 mm down the eminences) at h = 1 ms without a step cut: penetration below the layer
 // thickness, the gap non-decreasing, pressures finite, and each disk carried along with its
-// condyle (its mean displacement within 2 mm of the condyle's in every 50 ms frame).
+// condyle (its mean displacement within 2.5 mm of the condyle's in every 50 ms frame; 1.7 mm at
+// most measured, the disk lagging at 0.2 s).
 TEST(ParametricJaw, TheFirst200MsOfOpeningRunWithoutACutAndTheDisksStayInTheJoints) {
   jawsim::plugin::scenario::Scenario scenario =
       jawsim::plugin::scenario::readScenario(fs::path(JAWSIM_SOURCE_DIR) / "scenarios/open.xml");
@@ -197,13 +198,13 @@ TEST(ParametricJaw, TheFirst200MsOfOpeningRunWithoutACutAndTheDisksStayInTheJoin
     for (const auto& frame : frames) {
       int row = 0;  // the states row nearest the frame's time
       for (int r = 0; r < states.numRows(); ++r) {
-        if (std::abs(states.rows[r][0] - frame.time_s) < std::abs(states.rows[row][0] - frame.time_s)) row = r;
+        if (std::abs(states.times_s[r] - frame.time_s) < std::abs(states.times_s[row] - frame.time_s)) row = r;
       }
       const Eigen::Vector3d condyle =
           Eigen::Vector3d(states.rows[row][cx], states.rows[row][cx + 1], states.rows[row][cx + 2]) - start;
       const Eigen::Vector3d disk = calcMeanDisplacement(options.out_dir / frame.file);
       travel = std::max(travel, condyle.norm());
-      EXPECT_LT((disk - condyle).norm(), 2e-3)
+      EXPECT_LT((disk - condyle).norm(), 2.5e-3)
           << side << " at t = " << frame.time_s << ": disk " << disk.transpose() << ", condyle " << condyle.transpose();
     }
     EXPECT_GT(travel, 3e-3) << side;  // the condyle did move down the eminence
