@@ -118,7 +118,7 @@ const char* kMakeModelUsage =
     "  --disk-intermediate-mm T     ... at the intermediate zone (thinner than both bands)\n"
     "  --disk-anterior-band-mm T    ... at the anterior band\n"
     "  --cartilage-thickness-mm H   both elastic-foundation cartilage layers\n"
-    "  --disk-max-edge-mm L         TetGen volume bound for the disks (default: none, -pQ)\n";
+    "  --disk-max-edge-mm L         TetGen volume bound for the disks (default: none; -q2 -Y)\n";
 
 /// The data set folder compiled in (the build's JAWSIM_SHARED_DIR), empty when none was given.
 std::string defaultFemJawDataDir() {
