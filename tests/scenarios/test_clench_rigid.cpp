@@ -6,9 +6,14 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "jawsim/plugin/integrate/backward_euler_stepper.h"
 #include "jawsim/plugin/model/model_loader.h"
 #include "jawsim/plugin/muscle/excitation_source.h"
+#include "jawsim/plugin/output/sto_reader.h"
+#include "jawsim/plugin/run/scenario_run.h"
+#include "jawsim/plugin/scenario/scenario_reader.h"
 #include "jawsim/plugin/simbody_conversions.h"
 #include "jawsim/plugin/system/jaw_system.h"
 #include "scenario_test_support.h"
@@ -102,6 +107,41 @@ TEST(ClenchRigid, StopsAtOcclusionAndTheBiteForceBalancesMusclesAndJoints) {
   EXPECT_LT(force.norm(), 1e-3 * muscle_force.norm())
       << "sum of forces " << force << " (muscles " << muscle_force << ", bite " << bite << ", TMJ " << tmj << ")";
   EXPECT_LT(moment.norm(), 1e-3 * muscle_force.norm() * 0.05) << "sum of moments about the COM " << moment;
+}
+
+// The linearised step (one coupled update per step, as for the disk models) must meet the teeth
+// as the full Newton does: without its corrections the mandible bounced on its bite planes with
+// growing amplitude (measured: 9 kN at t = 0.07 s against a steady 907 N). clench.xml ramps the
+// closers to their maximum over 0.2 s and holds them.
+TEST(ClenchRigid, TheLinearizedStepMeetsTheTeethWithoutBouncing) {
+  SKIP_WITHOUT_CONVERTED_MODEL();
+  auto clench = [](jawsim::plugin::scenario::NewtonChoice newton, const std::string& name) {
+    jawsim::plugin::scenario::Scenario scenario =
+        jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile("clench"));
+    scenario.duration_s = 0.35;
+    scenario.integrator.newton = newton;
+    jawsim::plugin::run::RunOptions options;
+    options.model_file = scenario_test::convertedModel();
+    options.out_dir = std::filesystem::path(JAWSIM_BINARY_DIR) / "test-output/scenarios" / name;
+    std::filesystem::remove_all(options.out_dir);
+    const jawsim::plugin::run::RunResult result = jawsim::plugin::run::runScenario(scenario, options);
+    EXPECT_TRUE(result.completed);
+    EXPECT_EQ(scenario_test::number(result.summary, "step_cuts"), 0);
+    return jawsim::plugin::output::readStoFile(options.out_dir / "contact.sto");
+  };
+  const auto full = clench(jawsim::plugin::scenario::NewtonChoice::kFull, "clench_full");
+  const auto linearized = clench(jawsim::plugin::scenario::NewtonChoice::kLinearized, "clench_linearized");
+  const int column = full.findColumn("bite_force_N");
+  ASSERT_GE(column, 0);
+  ASSERT_EQ(linearized.rows.size(), full.rows.size());
+  const double steady_N = full.rows.back()[column];
+  ASSERT_GT(steady_N, 100.0);
+  // Both first order in h: the same history to within a few per cent of the steady bite.
+  double max_difference_N = 0;
+  for (size_t r = 0; r < full.rows.size(); ++r) {
+    max_difference_N = std::max(max_difference_N, std::abs(linearized.rows[r][column] - full.rows[r][column]));
+  }
+  EXPECT_LT(max_difference_N, 0.03 * steady_N) << "the bite force of the linearised step departs from Newton's";
 }
 
 }  // namespace

@@ -16,6 +16,8 @@ namespace {
 
 constexpr double kSlowConvergenceRatio = 0.5;
 constexpr double kRunawayRatio = 10;
+// The most Newton corrections a linearised step of a rigid model takes (see correctRigid).
+constexpr int kMaxRigidCorrections = 4;
 
 double maxAbs(const SimTK::Vector& v) {
   double m = 0;
@@ -100,15 +102,8 @@ bool BackwardEulerStepper::updateJacobian(double h, Iterate* it, bool at_predict
     // The rigid unknowns are held: r_u ≡ r_z ≡ 0 and the border vanishes, so Δu = Δz = 0.
     if (disk_block_) disk_block_->clearBorder();
   } else {
+    jacobian = calcRigidJacobian(h, *it, disk_block_ != nullptr);
     Iterate plus = *it;
-    for (int j = 0; j < nu; ++j) {
-      const double du = 1e-7 * std::max(1.0, std::abs(it->u[j]));
-      plus.u[j] = it->u[j] + du;
-      calcResidual(h, &plus, false);  // the disks' own forces do not depend on u
-      jacobian.col(j) = (plus.r_u - it->r_u) / du;
-      if (disk_block_) disk_block_->setBorderColumn(trial_, j, du, h);
-      plus.u[j] = it->u[j];
-    }
     // ż_i depends on z_i alone for activations, so one evaluation with every z perturbed gives
     // the diagonal of ∂r_z/∂z.
     if (nz > 0) {
@@ -136,6 +131,22 @@ bool BackwardEulerStepper::updateJacobian(double h, Iterate* it, bool at_predict
   jacobian_lu_.compute(jacobian);
   jacobian_valid_ = true;
   return true;
+}
+
+Eigen::MatrixXd BackwardEulerStepper::calcRigidJacobian(double h, const Iterate& it, bool with_border) {
+  const int nu = it.u.size();
+  Eigen::MatrixXd jacobian(nu, nu);
+  Iterate plus = it;
+  for (int j = 0; j < nu; ++j) {
+    const double du = 1e-7 * std::max(1.0, std::abs(it.u[j]));
+    plus.u[j] = it.u[j] + du;
+    calcResidual(h, &plus, false);  // the disks' own forces do not depend on u
+    jacobian.col(j) = (plus.r_u - it.r_u) / du;
+    if (with_border) disk_block_->setBorderColumn(trial_, j, du, h);
+    plus.u[j] = it.u[j];
+  }
+  trial_is_iterate_ = false;  // the trial now holds the last perturbed state
+  return jacobian;
 }
 
 void BackwardEulerStepper::solveUpdate(const Iterate& it, Eigen::VectorXd* du, std::vector<Eigen::VectorXd>* dv) {
@@ -227,7 +238,46 @@ bool BackwardEulerStepper::tryLinearizedStep(double h) {
     noteInversion();
     return false;
   }
-  return acceptTrial(1);
+  // Without disks the update is followed by Newton corrections of the rigid unknowns: alone, it
+  // made a mandible meeting its bite planes bounce with growing amplitude (measured: 9 kN against
+  // a steady 907 N in clenching). With disks they are not made: every variant tried (rigid
+  // Newton with the disks held or following linearly, modified Newton on the coupled system)
+  // drove the residual of the disks' nonsmooth contacts into inverted tets in the opening that
+  // the single update runs through without a cut.
+  const int corrections = disk_block_ || rigid_frozen_ ? 0 : correctRigid(h, &current);
+  return acceptTrial(1 + corrections);
+}
+
+int BackwardEulerStepper::correctRigid(double h, Iterate* it) {
+  // Newton on r_u, each update kept only if it lowers ‖r_u‖∞; when one does not, ∂r_u/∂u is
+  // formed afresh at the current iterate (the rigid forces change abruptly within a step where
+  // a mandible meets its bite planes).
+  Iterate trial = *it;
+  bool fresh_jacobian = false;
+  int corrections = 0;
+  while (corrections < kMaxRigidCorrections) {
+    const Eigen::VectorXd du = -jacobian_lu_.solve(it->r_u);
+    if (!du.allFinite() || du.lpNorm<Eigen::Infinity>() <= settings_.velocity_tolerance +
+                                                             settings_.relative_tolerance * maxAbs(it->u)) {
+      break;
+    }
+    for (int i = 0; i < du.size(); ++i) trial.u[i] = it->u[i] + du[i];
+    calcResidual(h, &trial);
+    ++stats_.newton_iterations;
+    if (trial.residual < it->residual) {
+      std::swap(*it, trial);
+      fresh_jacobian = false;
+      ++corrections;
+      continue;
+    }
+    trial_is_iterate_ = false;  // trial_ holds the rejected iterate
+    if (fresh_jacobian) break;
+    jacobian_lu_.compute(calcRigidJacobian(h, *it, false));
+    ++stats_.jacobian_updates;
+    fresh_jacobian = true;
+  }
+  if (!trial_is_iterate_) calcResidual(h, it);
+  return corrections;
 }
 
 bool BackwardEulerStepper::tryNewton(double h) {

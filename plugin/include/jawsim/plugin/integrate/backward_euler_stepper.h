@@ -50,7 +50,8 @@ enum class NewtonMode {
   /// The paper's and ArtiSynth's linearised backward Euler: one Newton update per step from
   /// (u_n, z_n, v_n) with a matrix formed afresh at that point; the step is accepted unless it
   /// meets a non-finite value or an inverted element. First order like the full method, and free
-  /// of the convergence trouble of Newton on unilateral contact.
+  /// of the convergence trouble of Newton on the disks' unilateral contacts. In a model without
+  /// disks a few Newton corrections of u follow (the rigid contacts need them, see correctRigid).
   kLinearized,
 };
 
@@ -151,6 +152,13 @@ class BackwardEulerStepper {
   /// its residuals, and with disks the coupled matrix (`at_predictor`: a step's first, see
   /// DiskBlock::kAnticipatedContactFraction). False when the matrix is unusable.
   bool updateJacobian(double h, Iterate* it, bool at_predictor);
+  /// ∂r_u/∂u at `it` (evaluated) by forward differences, the disk velocities held; with
+  /// `with_border` each perturbed state also gives the disk block its border column ∂r_v/∂u_j.
+  Eigen::MatrixXd calcRigidJacobian(double h, const Iterate& it, bool with_border);
+  /// After the linearised update of a model without disks: up to kMaxRigidCorrections Newton
+  /// updates of u, each kept only if it lowers the residual, ∂r_u/∂u formed afresh once when one
+  /// does not. Leaves trial_ realized at `it`; returns the updates kept.
+  int correctRigid(double h, Iterate* it);
   /// The Newton update (Δu, Δv) at `it` with the current matrix (Δz is diagonal, the caller's).
   void solveUpdate(const Iterate& it, Eigen::VectorXd* du, std::vector<Eigen::VectorXd>* dv);
   /// Makes the last disk inversion, if any, the failure message.
