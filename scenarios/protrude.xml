@@ -3,10 +3,10 @@
      superior heads) at maximum, with a low co-activation of the closers and the jaw-opening
      suprahyoids for stability. -->
 <scenario version="1" name="protrude">
-  <description>Protrusion, rigid TMJ, converted anatomical model</description>
-  <model file="../build/models/fem_jaw/fem_jaw_rigid.urdf"/>
-  <!-- Not yet checked on the FEM-disk model fem_jaw.urdf (issue 4 is open: opening runs there,
-       clenching does not yet). -->
+  <description>Protrusion, FEM TMJ disks, converted anatomical model</description>
+  <!-- The FEM-disk model (coupled linearised backward Euler); fem_jaw_rigid.urdf is the same jaw
+       with a rigid TMJ (`jawsim run protrude.xml --model .../fem_jaw_rigid.urdf`). -->
+  <model file="../build/models/fem_jaw/fem_jaw.urdf"/>
   <time duration_s="0.75" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>

@@ -1,7 +1,7 @@
 // The FEM-disk anatomical model (fem_jaw.urdf) through the scenario runner with the coupled
 // linearised backward Euler at 1 ms: the first 20 ms of maximum opening with every output, and
-// the whole opening (issue 4's stability test: no step cut, penetration below the layer
-// thickness, the disks carried along with their condyles by the ligaments).
+// the whole opening and the whole protrusion (issue 4's stability test: no step cut,
+// penetration below the layer thickness, the disks carried along with their condyles).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -26,11 +26,13 @@ fs::path diskModel() { return fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_
 
 fs::path outDir(const std::string& name) { return fs::path(JAWSIM_BINARY_DIR) / "test-output/scenarios" / name; }
 
-/// Runs open.xml on the disk model for `duration_s` at step `step_s` into a fresh outDir(name).
-jawsim::plugin::run::RunResult runOpen(double duration_s, double step_s, const std::string& name) {
+/// Runs scenarios/<task>.xml on the disk model for `duration_s` (its own when negative) at step
+/// `step_s` into a fresh outDir(name).
+jawsim::plugin::run::RunResult runOnDisks(const std::string& task, double duration_s, double step_s,
+                                          const std::string& name) {
   jawsim::plugin::scenario::Scenario scenario =
-      jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile("open"));
-  scenario.duration_s = duration_s;
+      jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile(task));
+  if (duration_s > 0) scenario.duration_s = duration_s;
   scenario.step_s = step_s;
   jawsim::plugin::run::RunOptions options;
   options.model_file = diskModel();
@@ -39,9 +41,69 @@ jawsim::plugin::run::RunResult runOpen(double duration_s, double step_s, const s
   return jawsim::plugin::run::runScenario(scenario, options);
 }
 
+/// The mean of a .vtu frame's point field `displacement_m` [m].
+Eigen::Vector3d calcMeanDisplacement(const fs::path& vtu) {
+  jawsim::fem::VtuFields fields;
+  jawsim::fem::readVtu(vtu.string(), &fields);
+  for (const jawsim::fem::FieldData& field : fields.point_data) {
+    if (field.name != "displacement_m") continue;
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    const size_t n = field.values.size() / 3;
+    for (size_t i = 0; i < n; ++i) sum += Eigen::Vector3d(field.values[3 * i], field.values[3 * i + 1], field.values[3 * i + 2]);
+    return sum / static_cast<double>(n);
+  }
+  ADD_FAILURE() << vtu << " has no displacement_m";
+  return Eigen::Vector3d::Constant(NAN);
+}
+
+/// Runs the whole `task` on the disk model at 1 ms and checks issue 4's stability criteria: no
+/// step cut, d < h throughout, the disks in contact with both cartilages at the end and carried
+/// forward with their condyles; with `min_gap_m` > 0 the largest gap lies in (min_gap_m, 50 mm).
+void expectTheWholeTaskHoldsTheDisks(const std::string& task, double min_gap_m) {
+  const std::string name = task + "_disks_full";
+  const jawsim::plugin::run::RunResult result = runOnDisks(task, -1, 1e-3, name);
+  const fs::path out = outDir(name);
+  ASSERT_TRUE(result.completed) << result.summary.find("error")->asString();
+  const JsonValue& summary = result.summary;
+  EXPECT_EQ(scenario_test::number(summary, "step_cuts"), 0);
+  EXPECT_NEAR(scenario_test::number(summary, "simulated_time_s"),
+              jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile(task)).duration_s, 1e-9);
+  EXPECT_LT(scenario_test::number(summary, "max_disk_penetration_m"), 0.4e-3);  // d < h always
+  if (min_gap_m > 0) {
+    const double gap = scenario_test::number(summary, "max_interincisal_gap_m");
+    EXPECT_GT(gap, min_gap_m);
+    EXPECT_LT(gap, 0.05);
+  }
+  // Held in the joint: at the end each disk still touches both its cartilages, and it has been
+  // carried forward with its condyle (which moves more than 5 mm forward), by at least a third
+  // of the condyle's travel and not past it (in vivo the disk travels about half to two thirds
+  // of the condyle's distance, rotating back over it).
+  const auto contact = jawsim::plugin::output::readStoFile(out / "contact.sto");
+  const JsonValue* condyles = summary.find("final_condyle_displacement_m");
+  ASSERT_NE(condyles, nullptr);
+  for (const char* side : {"left", "right"}) {
+    for (const char* layer : {"mandible", "skull"}) {
+      const int column = contact.findColumn(std::string("disk_") + side + "_" + layer + "_nodes");
+      ASSERT_GE(column, 0);
+      EXPECT_GT(contact.rows.back()[column], 10) << side << " " << layer;
+    }
+    const JsonValue* xyz = condyles->find(side);
+    ASSERT_NE(xyz, nullptr);
+    ASSERT_EQ(xyz->items().size(), 3u);
+    const Eigen::Vector3d condyle(xyz->items()[0].asNumber(), xyz->items()[1].asNumber(), xyz->items()[2].asNumber());
+    const auto frames = jawsim::fem::readPvd((out / (std::string("disk_") + side + ".pvd")).string());
+    ASSERT_FALSE(frames.empty());
+    const Eigen::Vector3d disk = calcMeanDisplacement(out / frames.back().file);
+    // Anterior is −y in the lineage's frame.
+    EXPECT_LT(condyle.y(), -5e-3) << side;
+    EXPECT_GT(disk.y() / condyle.y(), 1.0 / 3.0) << side << ": disk " << disk.transpose() << ", condyle " << condyle.transpose();
+    EXPECT_LT(disk.y() / condyle.y(), 1.0) << side;
+  }
+}
+
 TEST(OpenWithDisks, TheFirstStepsRunWithoutCutsAndWriteTheDiskOutputs) {
   SKIP_WITHOUT_DISK_MODEL();
-  const jawsim::plugin::run::RunResult result = runOpen(0.02, 1e-3, "open_disks");
+  const jawsim::plugin::run::RunResult result = runOnDisks("open", 0.02, 1e-3, "open_disks");
   const fs::path out = outDir("open_disks");
   ASSERT_TRUE(result.completed) << result.summary.find("error")->asString();
   const JsonValue& summary = result.summary;
@@ -76,59 +138,16 @@ TEST(OpenWithDisks, TheFirstStepsRunWithoutCutsAndWriteTheDiskOutputs) {
   for (const auto& row : contact.rows) EXPECT_GE(row[column], 0);
 }
 
-/// The mean of a .vtu frame's point field `displacement_m` [m].
-Eigen::Vector3d calcMeanDisplacement(const fs::path& vtu) {
-  jawsim::fem::VtuFields fields;
-  jawsim::fem::readVtu(vtu.string(), &fields);
-  for (const jawsim::fem::FieldData& field : fields.point_data) {
-    if (field.name != "displacement_m") continue;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    const size_t n = field.values.size() / 3;
-    for (size_t i = 0; i < n; ++i) sum += Eigen::Vector3d(field.values[3 * i], field.values[3 * i + 1], field.values[3 * i + 2]);
-    return sum / static_cast<double>(n);
-  }
-  ADD_FAILURE() << vtu << " has no displacement_m";
-  return Eigen::Vector3d::Constant(NAN);
-}
-
 TEST(OpenWithDisks, TheWholeOpeningRunsWithoutCutsAndTheDisksGoAlongWithTheCondyles) {
   SKIP_WITHOUT_DISK_MODEL();
-  const double duration_s = jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile("open")).duration_s;
-  const jawsim::plugin::run::RunResult result = runOpen(duration_s, 1e-3, "open_disks_full");
-  const fs::path out = outDir("open_disks_full");
-  ASSERT_TRUE(result.completed) << result.summary.find("error")->asString();
-  const JsonValue& summary = result.summary;
-  EXPECT_EQ(scenario_test::number(summary, "step_cuts"), 0);
-  EXPECT_NEAR(scenario_test::number(summary, "simulated_time_s"), duration_s, 1e-9);
-  EXPECT_LT(scenario_test::number(summary, "max_disk_penetration_m"), 0.4e-3);  // d < h always
-  const double gap = scenario_test::number(summary, "max_interincisal_gap_m");
-  EXPECT_GT(gap, 0.02);
-  EXPECT_LT(gap, 0.05);
-  // Held in the joint: at the end each disk still touches both its cartilages, and it has been
-  // carried forward with its condyle (which moves about 11 mm forward and 4 mm down), by at least
-  // a third of the condyle's travel and not past it (in vivo the disk travels about half to two
-  // thirds of the condyle's distance, rotating back over it).
-  const auto contact = jawsim::plugin::output::readStoFile(out / "contact.sto");
-  const JsonValue* condyles = summary.find("final_condyle_displacement_m");
-  ASSERT_NE(condyles, nullptr);
-  for (const char* side : {"left", "right"}) {
-    for (const char* layer : {"mandible", "skull"}) {
-      const int column = contact.findColumn(std::string("disk_") + side + "_" + layer + "_nodes");
-      ASSERT_GE(column, 0);
-      EXPECT_GT(contact.rows.back()[column], 10) << side << " " << layer;
-    }
-    const JsonValue* xyz = condyles->find(side);
-    ASSERT_NE(xyz, nullptr);
-    ASSERT_EQ(xyz->items().size(), 3u);
-    const Eigen::Vector3d condyle(xyz->items()[0].asNumber(), xyz->items()[1].asNumber(), xyz->items()[2].asNumber());
-    const auto frames = jawsim::fem::readPvd((out / (std::string("disk_") + side + ".pvd")).string());
-    ASSERT_FALSE(frames.empty());
-    const Eigen::Vector3d disk = calcMeanDisplacement(out / frames.back().file);
-    // Anterior is −y in the lineage's frame.
-    EXPECT_LT(condyle.y(), -5e-3) << side;
-    EXPECT_GT(disk.y() / condyle.y(), 1.0 / 3.0) << side << ": disk " << disk.transpose() << ", condyle " << condyle.transpose();
-    EXPECT_LT(disk.y() / condyle.y(), 1.0) << side;
-  }
+  expectTheWholeTaskHoldsTheDisks("open", 0.02);
+}
+
+// Protrusion: the condyles slide some 7 mm forward and 4 mm down the eminences under the
+// lateral pterygoids, the disks carried along (measured: 0.6 of the condyles' travel).
+TEST(ProtrudeWithDisks, TheWholeProtrusionRunsWithoutCutsAndCarriesTheDisks) {
+  SKIP_WITHOUT_DISK_MODEL();
+  expectTheWholeTaskHoldsTheDisks("protrude", 0.0);
 }
 
 // Step-size convergence (issue 4): the lower incisor's position after the first 0.1 s of opening
@@ -138,7 +157,7 @@ TEST(OpenWithDisks, HalvingTheStepChangesTheIncisorLessEachTime) {
   SKIP_WITHOUT_DISK_MODEL();
   std::vector<Eigen::Vector3d> incisor;
   for (const double h : {1e-3, 0.5e-3, 0.25e-3}) {
-    const jawsim::plugin::run::RunResult result = runOpen(0.1, h, "open_disks_step");
+    const jawsim::plugin::run::RunResult result = runOnDisks("open", 0.1, h, "open_disks_step");
     const fs::path out = outDir("open_disks_step");
     ASSERT_TRUE(result.completed) << "h = " << h << ": " << result.summary.find("error")->asString();
     EXPECT_EQ(scenario_test::number(result.summary, "step_cuts"), 0) << "h = " << h;
