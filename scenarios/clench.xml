@@ -3,10 +3,14 @@
      medial pterygoid, both sides). The teeth stop the jaw at occlusion; the bite force and the
      TMJ reactions balance the muscles. -->
 <scenario version="1" name="clench">
-  <description>Maximal clench, rigid TMJ, converted anatomical model</description>
-  <model file="../build/models/fem_jaw/fem_jaw_rigid.urdf"/>
-  <!-- On the FEM-disk model fem_jaw.urdf this task does not yet run to its end (issue 4 is
-       open: in clenching a tet of the left disk collapses at t = 0.05 s). -->
+  <description>Maximal clench, default jaw (rigid TMJ)</description>
+  <!-- On the project's own default jaw (models/parametric_jaw, runs on a fresh clone) with a
+       rigid TMJ. The FEM-disk models: `--model models/parametric_jaw/parametric_jaw.urdf` (its
+       disks do not yet carry a whole task: the opening cuts steps from t = 0.21 s) and, where
+       ../shared is present, the converted anatomical `--model build/models/fem_jaw/fem_jaw.urdf`
+       (clenching does not yet run to its end there: the disks are squeezed out of the joints,
+       docs/fem-jaw-conversion.md). -->
+  <model file="../models/parametric_jaw/parametric_jaw_rigid.urdf"/>
   <time duration_s="0.5" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>

@@ -7,10 +7,13 @@
      The converted lineage model already has its hyoid shifted by (0, +7, -7) mm, as the paper's
      opening task requires. -->
 <scenario version="1" name="open">
-  <description>Maximum opening, FEM disks, converted anatomical model</description>
-  <model file="../build/models/fem_jaw/fem_jaw.urdf"/>
-  <!-- The paper's model with the FEM disks (coupled linearised backward Euler, about a minute on
-       two cores); ../build/models/fem_jaw/fem_jaw_rigid.urdf is the rigid-TMJ variant. -->
+  <description>Maximum opening, default jaw (rigid TMJ)</description>
+  <!-- On the project's own default jaw (models/parametric_jaw, runs on a fresh clone) with a
+       rigid TMJ. The FEM-disk models: `--model models/parametric_jaw/parametric_jaw.urdf` (its
+       disks do not yet carry a whole task: the opening cuts steps from t = 0.21 s) and, where
+       ../shared is present, the converted anatomical `--model build/models/fem_jaw/fem_jaw.urdf`
+       (the whole opening runs there at 1 ms, about a minute on two cores). -->
+  <model file="../models/parametric_jaw/parametric_jaw_rigid.urdf"/>
   <time duration_s="0.75" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>

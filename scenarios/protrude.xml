@@ -3,10 +3,13 @@
      superior heads) at maximum, with a low co-activation of the closers and the jaw-opening
      suprahyoids for stability. -->
 <scenario version="1" name="protrude">
-  <description>Protrusion, FEM TMJ disks, converted anatomical model</description>
-  <!-- The FEM-disk model (coupled linearised backward Euler); fem_jaw_rigid.urdf is the same jaw
-       with a rigid TMJ (`jawsim run protrude.xml --model .../fem_jaw_rigid.urdf`). -->
-  <model file="../build/models/fem_jaw/fem_jaw.urdf"/>
+  <description>Protrusion, default jaw (rigid TMJ)</description>
+  <!-- On the project's own default jaw (models/parametric_jaw, runs on a fresh clone) with a
+       rigid TMJ. The FEM-disk models: `--model models/parametric_jaw/parametric_jaw.urdf` (its
+       disks do not yet carry a whole task: the opening cuts steps from t = 0.21 s) and, where
+       ../shared is present, the converted anatomical `--model build/models/fem_jaw/fem_jaw.urdf`
+       (the whole protrusion runs there at 1 ms). -->
+  <model file="../models/parametric_jaw/parametric_jaw_rigid.urdf"/>
   <time duration_s="0.75" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>

@@ -3,10 +3,13 @@
      0.08 %), gravity acting; the jaw hangs on the passive muscles to a small inter-incisal gap
      (the paper reports 5 mm). Starts from the closed, occluded pose. -->
 <scenario version="1" name="rest">
-  <description>Postural rest, rigid TMJ, converted anatomical model</description>
-  <model file="../build/models/fem_jaw/fem_jaw_rigid.urdf"/>
-  <!-- Not yet checked on the FEM-disk model fem_jaw.urdf (issue 4 is open: opening runs there,
-       clenching does not yet). -->
+  <description>Postural rest, default jaw (rigid TMJ)</description>
+  <!-- On the project's own default jaw (models/parametric_jaw, runs on a fresh clone) with a
+       rigid TMJ. The FEM-disk models: `--model models/parametric_jaw/parametric_jaw.urdf` (its
+       disks do not yet carry a whole task: the opening cuts steps from t = 0.21 s) and, where
+       ../shared is present, the converted anatomical `--model build/models/fem_jaw/fem_jaw.urdf`
+       (not yet run there). -->
+  <model file="../models/parametric_jaw/parametric_jaw_rigid.urdf"/>
   <time duration_s="2.0" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>
