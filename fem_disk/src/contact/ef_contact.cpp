@@ -32,6 +32,7 @@ struct NodeQuery {
   Eigen::Vector3d closest = Eigen::Vector3d::Zero();
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   Eigen::Matrix3d normal_derivative = Eigen::Matrix3d::Zero();  // ∂n/∂y
+  bool rim = false;  // the closest point is on the layer's boundary (a boundary edge or vertex)
 };
 
 NodeQuery queryNode(const CartilageLayer& layer, const Eigen::Vector3d& y, int hint, double max_distance) {
@@ -74,6 +75,7 @@ NodeQuery queryNode(const CartilageLayer& layer, const Eigen::Vector3d& y, int h
     case TriangleFeature::kVertexB: vertex_slot(1); break;
     default: vertex_slot(2); break;
   }
+  q.rim = boundary;
   if (!(r > 1e-15 * layer.getMeasuredThickness())) {  // on the surface: no penetration
     q.penetration = 0;
     q.normal = pseudo;
@@ -182,11 +184,13 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
   const size_t n = static_cast<size_t>(num_nodes);
   EfContactData& d = *data;
   const bool reuse = options.warm_start && d.layer_identity == &layer && d.triangle.size() == n &&
-                     d.query_point_body.size() == 3 * n && d.clearance_bound_m.size() == n;
+                     d.query_point_body.size() == 3 * n && d.clearance_bound_m.size() == n &&
+                     d.rim_feature.size() == n;
   if (!reuse) {
     d.triangle.assign(n, -1);
     d.query_point_body.assign(3 * n, 0.0);
     d.clearance_bound_m.assign(n, 0.0);
+    d.rim_feature.assign(n, 0);
     d.layer_identity = &layer;
   }
   d.feature.assign(n, static_cast<signed char>(TriangleFeature::kFace));
@@ -220,34 +224,28 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
 
   const double search = options.search_distance_m > 0 ? options.search_distance_m : 2 * law.getThickness();
   const double cull_radius = search + (options.cull_margin_m > 0 ? options.cull_margin_m : search);
-  const bool cull_outside = options.cull_outside_nodes && options.area_mode == EfAreaMode::kTributary;
+  const bool cull_outside = options.cull_outside_nodes;
+  const bool shared = options.area_mode == EfAreaMode::kSharedPenetrating;
   const Eigen::Matrix3d& R = pose.rotation;
   const Eigen::Vector3d& p = pose.translation;
   std::vector<Eigen::Matrix3d> normal_derivative(n, Eigen::Matrix3d::Zero());  // world, in-contact nodes
 
-  // 1. Queries.
-  for (size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d xi = x.segment<3>(static_cast<Eigen::Index>(3 * i));
-    const Eigen::Vector3d y = R.transpose() * (xi - p);
-    Eigen::Map<Eigen::Vector3d> last_query(&d.query_point_body[3 * i]);
-    if (reuse) {
-      const double clearance = d.clearance_bound_m[i] - (y - last_query).norm();  // ≤ the current distance
-      if (clearance > search) continue;  // culled: still beyond the search distance
-      if (cull_outside && clearance > 0) {  // culled: cannot have reached the surface yet
-        d.penetration_m[i] = -clearance;
-        continue;
-      }
-    }
+  // The query of node i at its body-frame position y, into d (and its warm start).
+  auto queryInto = [&](size_t i, const Eigen::Vector3d& y) {
     const int hint = reuse ? d.triangle[i] : -1;
     const NodeQuery q = queryNode(layer, y, hint, cull_radius);
     ++d.num_queries;
     d.queried[i] = 1;
-    last_query = y;
+    Eigen::Map<Eigen::Vector3d>(&d.query_point_body[3 * i]) = y;
     // A lower bound on the distance for the culling test; none for a penetrating node (it must be
     // queried every time, however deep).
     d.clearance_bound_m[i] = q.triangle < 0 ? cull_radius : std::max(-q.penetration, 0.0);
+    // Beside the rim a clear node can turn penetrating without reaching the surface (into the
+    // cone of its boundary feature): it is not culled as clear.
+    d.rim_feature[i] = q.triangle >= 0 && q.rim ? 1 : 0;
     if (q.triangle >= 0) d.triangle[i] = q.triangle;
-    if (q.triangle < 0 || std::abs(q.penetration) > search) continue;  // beyond the search distance
+    d.penetration_m[i] = -std::numeric_limits<double>::infinity();
+    if (q.triangle < 0 || std::abs(q.penetration) > search) return;  // beyond the search distance
     d.feature[i] = static_cast<signed char>(q.feature);
     d.penetration_m[i] = q.penetration;
     Eigen::Map<Eigen::Vector3d>(&d.closest_point[3 * i]) = R * q.closest + p;
@@ -255,6 +253,48 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
     if (q.penetration > 0) {
       d.in_contact[i] = 1;
       normal_derivative[i] = R * q.normal_derivative * R.transpose();
+    }
+  };
+  auto bodyPoint = [&](size_t i) -> Eigen::Vector3d {
+    return R.transpose() * (x.segment<3>(static_cast<Eigen::Index>(3 * i)) - p);
+  };
+
+  // 1. Queries.
+  std::vector<unsigned char> culled_outside(n, 0);  // culled with the bound −clearance in penetration_m
+  bool any_culled_outside = false;
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Vector3d y = bodyPoint(i);
+    if (reuse) {
+      const Eigen::Map<const Eigen::Vector3d> last_query(&d.query_point_body[3 * i]);
+      const double clearance = d.clearance_bound_m[i] - (y - last_query).norm();  // ≤ the current distance
+      if (clearance > search) continue;  // culled: still beyond the search distance
+      if (cull_outside && clearance > 0 && !d.rim_feature[i]) {  // culled: cannot penetrate yet
+        d.penetration_m[i] = -clearance;
+        culled_outside[i] = 1;
+        any_culled_outside = true;
+        continue;
+      }
+    }
+    queryInto(i, y);
+  }
+
+  // 1b. Shared areas interpolate the signed values of every vertex of the triangles around the
+  // penetrating nodes: query the culled ones among them (repeated in case one of them penetrates
+  // after all, which brings in its own triangles).
+  if (shared && any_culled_outside) {
+    for (bool again = true; again;) {
+      again = false;
+      for (Eigen::Index t = 0; t < nodes.triangles.cols(); ++t) {
+        const size_t a = static_cast<size_t>(nodes.triangles(0, t)), b = static_cast<size_t>(nodes.triangles(1, t)),
+                     c = static_cast<size_t>(nodes.triangles(2, t));
+        if (!(d.in_contact[a] || d.in_contact[b] || d.in_contact[c])) continue;
+        for (const size_t k : {a, b, c}) {
+          if (!culled_outside[k]) continue;
+          culled_outside[k] = 0;
+          queryInto(k, bodyPoint(k));
+          if (d.in_contact[k]) again = true;
+        }
+      }
     }
   }
 
@@ -358,6 +398,16 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
       d.body_damping.bottomRows<3>() -= skew(r) * B;
     }
   }
+}
+
+EfNodePenetration calcEfNodePenetration(const CartilageLayer& layer, const RigidPose& pose,
+                                        const Eigen::Vector3d& x_i, int hint, double max_distance_m) {
+  const NodeQuery q = queryNode(layer, pose.rotation.transpose() * (x_i - pose.translation), hint, max_distance_m);
+  EfNodePenetration result;
+  result.penetration_m = q.penetration;
+  result.triangle = q.triangle;
+  if (q.triangle >= 0) result.normal = pose.rotation * q.normal;
+  return result;
 }
 
 double requireNoDeepPenetration(const CartilageLayer& layer, const ElasticFoundationLaw& law, const RigidPose& pose,

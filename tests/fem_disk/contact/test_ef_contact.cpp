@@ -417,13 +417,16 @@ TEST(EfContact, MotionCullingIsExactAndSkipsFarNodes) {
         ASSERT_LT(warm.penetration_m[k], 0.0);
       }
     }
-    // Shared-area mode queries every node within reach: identical to cold.
+    // Shared-area mode culls the same way (these nodes have no triangles: no regions to complete;
+    // see test_ef_contact_shared_culling.cpp for a node surface).
     EfContactOptions shared = EfContactOptions(), shared_cold = cold_options;
     shared.area_mode = shared_cold.area_mode = EfAreaMode::kSharedPenetrating;
     EfContactData cold_shared;
     calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), shared, &warm_shared);
     calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), shared_cold, &cold_shared);
-    ASSERT_EQ(warm_shared.penetration_m, cold_shared.penetration_m) << "step " << s;
+    ASSERT_EQ(warm_shared.in_contact, cold_shared.in_contact) << "step " << s;
+    ASSERT_EQ(warm_shared.queried, warm.queried) << "step " << s;
+    ASSERT_EQ(warm_shared.penetration_m, warm.penetration_m) << "step " << s;
     queries += warm.num_queries;
     contacts += warm.num_contacts;
   }

@@ -109,12 +109,16 @@ struct EfContactOptions {
   bool warm_start = true;
   /// The extra query radius that buys the motion culling [m]; ≤ 0 means the search distance.
   double cull_margin_m = 0;
-  /// Motion culling inside the search distance too (tributary mode only): a node that was outside
-  /// the layer at distance D at its last query, and has since moved (body frame) by less than D,
-  /// cannot penetrate yet and is not queried; its penetration_m is then −(D − moved), an upper
-  /// bound of the true (negative) value, and its closest_point / normal are not refreshed. Contact
-  /// decisions, forces and Jacobians are exactly those of a full query. (Shared-area mode always
-  /// queries, as it interpolates the exact signed values of the nodes around a region.)
+  /// Motion culling inside the search distance too: a node that was outside the layer at
+  /// distance D at its last query, and has since moved (body frame) by less than D, cannot
+  /// penetrate yet (it cannot have crossed the articular face; a node whose closest point was on
+  /// the layer's rim is excluded, see EfContactData::rim_feature) and is not queried. Its
+  /// penetration_m is then −(D − moved), an upper bound of the true (negative) value, its
+  /// closest_point / normal are not computed (zero) and its triangle is the last query's
+  /// (calcEfNodePenetration gives the exact value where a caller needs it). Contact decisions,
+  /// forces, areas and Jacobians are exactly those of a full query: in shared-area mode the
+  /// culled vertices of the triangles around the penetrating nodes are queried after all (a
+  /// second pass), so that the region areas interpolate the same signed values.
   bool cull_outside_nodes = true;
 };
 
@@ -159,6 +163,11 @@ struct EfContactData {
   // bound on its distance from the articular face there [m] (0: no bound); the layer it refers to.
   std::vector<double> query_point_body;
   std::vector<double> clearance_bound_m;
+  /// 1 where that query found the node clear of the layer with its closest point on the rim (a
+  /// boundary edge or vertex): beside the rim the sign of d_i can change off the surface (the 60°
+  /// cone), so such a node is not culled as clear (cull_outside_nodes) until a query finds it
+  /// elsewhere.
+  std::vector<unsigned char> rim_feature;
   const void* layer_identity = nullptr;
 
   /// 6×3 ∂(F, M)/∂x_i of the body wrench w.r.t. node i: [−J_i; −[r_i]× J_i + [f_i]×].
@@ -177,6 +186,24 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
                    const RigidPose& pose, const Eigen::Ref<const Eigen::VectorXd>& x,
                    const Eigen::Ref<const Eigen::VectorXd>& v, const RigidTwist& twist,
                    const EfContactOptions& options, EfContactData* data);
+
+/// One node's query as calcEfContact makes it (the same values for the same hint): the signed
+/// penetration [m] of the world point `x_i` against `layer` at `pose` (> 0 penetrating,
+/// −distance outside), its closest articular triangle and the normal calcEfContact reports
+/// (EfContactData::normal), searched within `max_distance_m`, triangle `hint` (or −1) first.
+/// Nothing within max_distance_m: −∞, triangle −1, normal 0. For a caller that needs the exact
+/// value of a node that calcEfContact culled (EfContactData::queried 0), whose penetration_m is
+/// only a bound; pass its EfContactData::triangle as the hint.
+struct EfNodePenetration {
+  double penetration_m = -std::numeric_limits<double>::infinity();
+  int triangle = -1;
+  /// World, unit: the face normal (face feature), the edge / vertex pseudo-normal (a clear node
+  /// at an edge or vertex: the same whichever triangle sharing it is reported), or the contact
+  /// normal of a penetrating node.
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+};
+EfNodePenetration calcEfNodePenetration(const CartilageLayer& layer, const RigidPose& pose,
+                                        const Eigen::Vector3d& x_i, int hint, double max_distance_m);
 
 /// The initial-state check (issue 4, bad input): every node's signed penetration against the layer
 /// (unbounded search), and an InputError(where + ": node i", ...) naming the deepest node with
