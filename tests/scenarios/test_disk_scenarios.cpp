@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/disk_frames.h"
 #include "jawsim/fem_disk/io/pvd_io.h"
 #include "jawsim/fem_disk/io/vtu_io.h"
 #include "jawsim/plugin/output/sto_reader.h"
@@ -39,21 +40,6 @@ jawsim::plugin::run::RunResult runOnDisks(const std::string& task, double durati
   options.out_dir = outDir(name);
   fs::remove_all(options.out_dir);
   return jawsim::plugin::run::runScenario(scenario, options);
-}
-
-/// The mean of a .vtu frame's point field `displacement_m` [m].
-Eigen::Vector3d calcMeanDisplacement(const fs::path& vtu) {
-  jawsim::fem::VtuFields fields;
-  jawsim::fem::readVtu(vtu.string(), &fields);
-  for (const jawsim::fem::FieldData& field : fields.point_data) {
-    if (field.name != "displacement_m") continue;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    const size_t n = field.values.size() / 3;
-    for (size_t i = 0; i < n; ++i) sum += Eigen::Vector3d(field.values[3 * i], field.values[3 * i + 1], field.values[3 * i + 2]);
-    return sum / static_cast<double>(n);
-  }
-  ADD_FAILURE() << vtu << " has no displacement_m";
-  return Eigen::Vector3d::Constant(NAN);
 }
 
 /// Runs the whole `task` on the disk model at 1 ms and checks issue 4's stability criteria: no
@@ -93,7 +79,7 @@ void expectTheWholeTaskHoldsTheDisks(const std::string& task, double min_gap_m) 
     const Eigen::Vector3d condyle(xyz->items()[0].asNumber(), xyz->items()[1].asNumber(), xyz->items()[2].asNumber());
     const auto frames = jawsim::fem::readPvd((out / (std::string("disk_") + side + ".pvd")).string());
     ASSERT_FALSE(frames.empty());
-    const Eigen::Vector3d disk = calcMeanDisplacement(out / frames.back().file);
+    const Eigen::Vector3d disk = jaw_test::calcMeanDisplacement(out / frames.back().file);
     // Anterior is −y in the lineage's frame.
     EXPECT_LT(condyle.y(), -5e-3) << side;
     EXPECT_GT(disk.y() / condyle.y(), 1.0 / 3.0) << side << ": disk " << disk.transpose() << ", condyle " << condyle.transpose();

@@ -1,3 +1,4 @@
+#include "../model/model_files_writer.h"
 #include "jawsim/plugin/convert/fem_jaw_converter.h"
 
 #include <cmath>
@@ -5,7 +6,6 @@
 #include <iomanip>
 #include <locale>
 #include <map>
-#include <memory>
 #include <set>
 #include <sstream>
 
@@ -14,7 +14,6 @@
 
 #include "jawsim/fem_disk/contact/cartilage_layer.h"
 #include "jawsim/fem_disk/core/error.h"
-#include "jawsim/fem_disk/io/atomic_file.h"
 #include "jawsim/fem_disk/io/obj_io.h"
 #include "jawsim/fem_disk/mesh/mesh_transform.h"
 #include "jawsim/plugin/convert/yaml_subset.h"
@@ -51,23 +50,6 @@ std::string commentSafe(std::string text) {
   return text;
 }
 
-/// An OBJ file's text: a comment header, `v` lines (mm, 12 significant digits) and 1-based `f` lines.
-std::string formatObj(const fem::TriMesh& mesh, const std::string& header) {
-  std::string text = "# " + header + "\n";
-  text.reserve(text.size() + 48 * static_cast<std::size_t>(mesh.numVertices() + mesh.numTriangles()));
-  char line[160];
-  for (int v = 0; v < mesh.numVertices(); ++v) {
-    std::snprintf(line, sizeof line, "v %.12g %.12g %.12g\n", mesh.vertices(0, v) + 0.0, mesh.vertices(1, v) + 0.0,
-                  mesh.vertices(2, v) + 0.0);
-    text += line;
-  }
-  for (int t = 0; t < mesh.numTriangles(); ++t) {
-    std::snprintf(line, sizeof line, "f %d %d %d\n", mesh.triangles(0, t) + 1, mesh.triangles(1, t) + 1,
-                  mesh.triangles(2, t) + 1);
-    text += line;
-  }
-  return text;
-}
 
 // --- model content ------------------------------------------------------------------------
 
@@ -79,11 +61,6 @@ struct Marker {
 struct BodyPointMm {
   std::string body;
   Vector3d p_B_mm;
-};
-
-struct MeshOut {
-  std::string relative_path;  // under out_dir
-  std::string text;
 };
 
 /// The data set's body names → the model's links and their frame origins in G [mm].
@@ -127,11 +104,6 @@ Vector3d vertexCentroid(const fem::TriMesh& mesh) { return mesh.vertices.rowwise
 fem::TriMesh readWorldMesh(const fs::path& data_dir, const std::string& file, const Matrix3d& R, const Vector3d& shift) {
   fem::TriMesh mesh = fem::readObj((data_dir / file).string());
   fem::transformInPlace(mesh, R, shift);  // p_G = R p_file + shift (model.yaml load_transforms)
-  return mesh;
-}
-
-fem::TriMesh translated(fem::TriMesh mesh, const Vector3d& offset) {
-  mesh.vertices.colwise() += offset;
   return mesh;
 }
 
@@ -415,7 +387,7 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
 
   // --- rigid TMJ: condyle spheres against the articular faces of the skull cartilages ---------
   std::ostringstream tmj_xml;
-  std::vector<MeshOut> meshes;
+  std::vector<model::GeneratedFile> meshes;
   for (int s = 0; s < 2; ++s) {
     const SideMeshes& side = sides[s];
     const std::string source = (data_dir / side.file_skull).string();
@@ -431,7 +403,7 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
     const double radius = closest.distance;
     (s == 0 ? report.condyle_radius_left_mm : report.condyle_radius_right_mm) = radius;
     const std::string mesh_name = "meshes/tmj_articular_" + side.side + ".obj";
-    meshes.push_back({mesh_name, formatObj(layer.getArticularSurface(),
+    meshes.push_back({mesh_name, model::formatObj(layer.getArticularSurface(),
                                            "articular face of " + side.file_skull +
                                                " (rotated into the skull frame, mm; normals toward the condyle)")});
     tmj_xml << "    <tmj_contact name=\"tmj_" << side.side << "\" side=\"" << side.side << "\" " << tmj_law << ">\n"
@@ -473,7 +445,7 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
     }
     const std::string name = "disk_" + side;
     const std::string mesh_name = "meshes/" + file;
-    meshes.push_back({mesh_name, formatObj(world, file + from_data + "world (skull) frame; vertex order kept: FEM "
+    meshes.push_back({mesh_name, model::formatObj(world, file + from_data + "world (skull) frame; vertex order kept: FEM "
                                                                     "node i = vertex i")});
     disks_xml << "    <disk name=\"" << name << "\" side=\"" << side << "\" mass_kg=\"" << num(disk.at("mass_kg").asDouble())
               << "\" rayleigh_mass_per_s=\"" << num(rayleigh_alpha) << "\" rayleigh_stiffness_s=\"0\" surface=\""
@@ -576,13 +548,12 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
 
   // --- display meshes, in their bodies' frames ------------------------------------------------
   meshes.push_back({"meshes/mandible_anterior_body.obj",
-                    formatObj(translated(anterior_body, -jaw_origin),
-                              "mandible_with_cartilage_teeth.obj" + from + "mandible frame")});
-  meshes.push_back({"meshes/hyoid.obj", formatObj(translated(hyoid, -hyoid_origin), "hyoid.obj" + from + "hyoid frame")});
+                    model::formatObj(anterior_body, "mandible_with_cartilage_teeth.obj" + from + "mandible frame", jaw_origin)});
+  meshes.push_back({"meshes/hyoid.obj", model::formatObj(hyoid, "hyoid.obj" + from + "hyoid frame", hyoid_origin)});
   for (const SideMeshes& side : sides) {
     meshes.push_back({"meshes/" + side.file_mandible,
-                      formatObj(translated(side.mandible_cartilage, -jaw_origin), side.file_mandible + from + "mandible frame")});
-    meshes.push_back({"meshes/" + side.file_skull, formatObj(side.skull_cartilage, side.file_skull + from + "skull frame")});
+                      model::formatObj(side.mandible_cartilage, side.file_mandible + from + "mandible frame", jaw_origin)});
+    meshes.push_back({"meshes/" + side.file_skull, model::formatObj(side.skull_cartilage, side.file_skull + from + "skull frame")});
   }
 
   // --- the URDF -----------------------------------------------------------------------------
@@ -662,27 +633,11 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
   };
   report.num_markers = static_cast<int>(markers.size());
 
-  // --- write: everything complete under temporary names first, the URDF renamed last ----------
-  try {
-    fs::create_directories(out_dir / "meshes");
-  } catch (const fs::filesystem_error& error) {
-    throw InputError((out_dir / "meshes").string(), std::string("cannot create the folder: ") + error.what(),
-                     "choose an output folder that can be created and written");
-  }
-  std::vector<std::unique_ptr<fem::AtomicFileWriter>> writers;
-  for (const MeshOut& mesh : meshes) {
-    writers.push_back(std::make_unique<fem::AtomicFileWriter>((out_dir / mesh.relative_path).string()));
-    writers.back()->stream() << mesh.text;
-    report.mesh_paths.push_back(out_dir / mesh.relative_path);
-  }
+  // --- write: the model as a whole or not at all ---------------------------------------------
   report.rigid_urdf_path = out_dir / "fem_jaw_rigid.urdf";
-  writers.push_back(std::make_unique<fem::AtomicFileWriter>(report.rigid_urdf_path.string()));
-  writers.back()->stream() << formatUrdf(false);
   report.urdf_path = out_dir / "fem_jaw.urdf";
-  writers.push_back(std::make_unique<fem::AtomicFileWriter>(report.urdf_path.string()));
-  writers.back()->stream() << formatUrdf(true);
-  for (auto& writer : writers) writer->finish();
-  for (auto& writer : writers) writer->commit();  // the URDFs, last in the list, appear last
+  report.mesh_paths =
+      model::writeModelFiles(out_dir, meshes, {"fem_jaw_rigid.urdf", formatUrdf(false)}, {"fem_jaw.urdf", formatUrdf(true)});
   return report;
 }
 

@@ -1,3 +1,4 @@
+#include "../model/model_files_writer.h"
 #include "jawsim/plugin/make_model/parametric_jaw.h"
 
 #include <algorithm>
@@ -5,13 +6,11 @@
 #include <cstdio>
 #include <iomanip>
 #include <locale>
-#include <memory>
 #include <numeric>
 #include <sstream>
 
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/geometry/triangle_bvh.h"
-#include "jawsim/fem_disk/io/atomic_file.h"
 #include "jawsim/plugin/make_model/lineage_jaw_data.h"
 
 namespace jawsim::plugin::make_model {
@@ -32,25 +31,6 @@ std::string num(double value) {
 std::string vec(const Vector3d& v) { return num(v.x()) + " " + num(v.y()) + " " + num(v.z()); }
 std::string vec(const std::array<double, 3>& v) { return vec(Vector3d(v[0], v[1], v[2])); }
 
-std::string formatObj(const fem::TriMesh& mesh, const Vector3d& offset, const std::string& header) {
-  std::string text = "# " + header + "\n";
-  char line[160];
-  for (int v = 0; v < mesh.numVertices(); ++v) {
-    const Vector3d p = mesh.vertices.col(v) - offset;
-    std::snprintf(line, sizeof line, "v %.12g %.12g %.12g\n", p.x() + 0.0, p.y() + 0.0, p.z() + 0.0);
-    text += line;
-  }
-  for (int t = 0; t < mesh.numTriangles(); ++t) {
-    std::snprintf(line, sizeof line, "f %d %d %d\n", mesh.triangles(0, t) + 1, mesh.triangles(1, t) + 1,
-                  mesh.triangles(2, t) + 1);
-    text += line;
-  }
-  return text;
-}
-
-struct MeshOut {
-  std::string relative_path, text;
-};
 
 }  // namespace
 
@@ -88,20 +68,20 @@ ParametricJawReport generateParametricJaw(const fs::path& out_dir, const Paramet
   const Vector3d tops[2] = {data.condyle_top_left_mm, data.condyle_top_right_mm};
   for (int s = 0; s < 2; ++s) report.joints[s] = buildTmjGeometry(sides[s], tops[s], options.tmj);
 
-  std::vector<MeshOut> meshes;
+  std::vector<model::GeneratedFile> meshes;
   const std::string origin_note =
       " of the parametric jaw (jawsim make-model parametric; models/README.md), mm, ";
   for (int s = 0; s < 2; ++s) {
     const TmjGeometry& g = report.joints[s];
     meshes.push_back({"meshes/condyle_" + g.side + ".obj",
-                      formatObj(g.condyle_G_mm, jaw, "condylar articular surface" + origin_note +
-                                                         "mandible frame; normals into the joint")});
+                      model::formatObj(g.condyle_G_mm, "condylar articular surface" + origin_note +
+                                                           "mandible frame; normals into the joint", jaw)});
     meshes.push_back({"meshes/fossa_" + g.side + ".obj",
-                      formatObj(g.fossa_G_mm, Vector3d::Zero(), "fossa and eminence articular surface" +
-                                                                    origin_note + "skull frame; normals into the joint")});
+                      model::formatObj(g.fossa_G_mm, "fossa and eminence articular surface" + origin_note +
+                                                         "skull frame; normals into the joint")});
     meshes.push_back({"meshes/disk_" + g.side + ".obj",
-                      formatObj(g.disk_G_mm, Vector3d::Zero(), "disk surface" + origin_note +
-                                                                   "world frame at the initial pose; FEM node i = vertex i")});
+                      model::formatObj(g.disk_G_mm, "disk surface" + origin_note +
+                                                         "world frame at the initial pose; FEM node i = vertex i")});
   }
 
   // --- the common part: markers, muscles, groups, capsule ligaments, bite planes ----------------
@@ -261,26 +241,10 @@ ParametricJawReport generateParametricJaw(const fs::path& out_dir, const Paramet
     return urdf.str();
   };
 
-  try {
-    fs::create_directories(out_dir / "meshes");
-  } catch (const fs::filesystem_error& error) {
-    throw fem::InputError((out_dir / "meshes").string(), std::string("cannot create the folder: ") + error.what(),
-                          "choose an output folder that can be created and written");
-  }
-  std::vector<std::unique_ptr<fem::AtomicFileWriter>> writers;
-  for (const MeshOut& mesh : meshes) {
-    writers.push_back(std::make_unique<fem::AtomicFileWriter>((out_dir / mesh.relative_path).string()));
-    writers.back()->stream() << mesh.text;
-    report.mesh_paths.push_back(out_dir / mesh.relative_path);
-  }
   report.rigid_urdf_path = out_dir / "parametric_jaw_rigid.urdf";
-  writers.push_back(std::make_unique<fem::AtomicFileWriter>(report.rigid_urdf_path.string()));
-  writers.back()->stream() << formatUrdf(false);
   report.urdf_path = out_dir / "parametric_jaw.urdf";
-  writers.push_back(std::make_unique<fem::AtomicFileWriter>(report.urdf_path.string()));
-  writers.back()->stream() << formatUrdf(true);
-  for (auto& writer : writers) writer->finish();
-  for (auto& writer : writers) writer->commit();
+  report.mesh_paths =
+      model::writeModelFiles(out_dir, meshes, {"parametric_jaw_rigid.urdf", formatUrdf(false)}, {"parametric_jaw.urdf", formatUrdf(true)});
   return report;
 }
 

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "../../support/disk_frames.h"
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/io/pvd_io.h"
 #include "jawsim/fem_disk/io/vtu_io.h"
@@ -137,21 +138,6 @@ TEST(ParametricJaw, ValidateAcceptsBothVariantsAndTheCommandNamesABadOption) {
   EXPECT_FALSE(fs::exists(outDir("bad") / "parametric_jaw.urdf"));
 }
 
-/// The mean of a .vtu frame's point field `displacement_m` [m].
-Eigen::Vector3d calcMeanDisplacement(const fs::path& vtu) {
-  jawsim::fem::VtuFields fields;
-  jawsim::fem::readVtu(vtu.string(), &fields);
-  for (const jawsim::fem::FieldData& field : fields.point_data) {
-    if (field.name != "displacement_m") continue;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    const size_t n = field.values.size() / 3;
-    for (size_t i = 0; i < n; ++i) sum += Eigen::Vector3d(field.values[3 * i], field.values[3 * i + 1], field.values[3 * i + 2]);
-    return sum / static_cast<double>(n);
-  }
-  ADD_FAILURE() << vtu << " has no displacement_m";
-  return Eigen::Vector3d::Constant(NAN);
-}
-
 // The first 0.15 s of maximum opening (the condyles move some 4 mm forward and 3 mm down the
 // eminences) at h = 1 ms without a step cut: penetration below the layer thickness, the gap
 // non-decreasing, pressures finite, and each disk carried along with its condyle (its mean
@@ -202,7 +188,7 @@ TEST(ParametricJaw, TheFirst150MsOfOpeningRunWithoutACutAndTheDisksStayInTheJoin
       }
       const Eigen::Vector3d condyle =
           Eigen::Vector3d(states.rows[row][cx], states.rows[row][cx + 1], states.rows[row][cx + 2]) - start;
-      const Eigen::Vector3d disk = calcMeanDisplacement(options.out_dir / frame.file);
+      const Eigen::Vector3d disk = jaw_test::calcMeanDisplacement(options.out_dir / frame.file);
       travel = std::max(travel, condyle.norm());
       EXPECT_LT((disk - condyle).norm(), 2.5e-3)
           << side << " at t = " << frame.time_s << ": disk " << disk.transpose() << ", condyle " << condyle.transpose();
