@@ -70,6 +70,14 @@ TEST(OpenWithDisks, TheFirstStepsRunWithoutCutsAndWriteTheDiskOutputs) {
   }
   const auto steps = jawsim::plugin::output::readStoFile(out / "steps.sto");
   EXPECT_EQ(steps.numRows(), 20);
+  // The disk settle (0.05 s at 1 ms, before t = 0) reports its own steps and wall time, and the
+  // run's steps count its steps with the opening's.
+  const JsonValue* settle = summary.find("disk_settle");
+  ASSERT_NE(settle, nullptr);
+  EXPECT_EQ(scenario_test::number(*settle, "steps"), 50 + scenario_test::number(*settle, "step_cuts"));
+  EXPECT_EQ(scenario_test::number(summary, "steps"), scenario_test::number(*settle, "steps") + 20);
+  EXPECT_GT(scenario_test::number(*settle, "wall_time_s"), 0);
+  EXPECT_LT(scenario_test::number(*settle, "wall_time_s"), scenario_test::number(summary, "integration_wall_time_s"));
   const auto contact = jawsim::plugin::output::readStoFile(out / "contact.sto");
   const int column = contact.findColumn("disk_right_mandible_peak_pressure_pa");
   ASSERT_GE(column, 0);

@@ -320,8 +320,12 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
       BackwardEulerAdvancer disk_settler(jaw.getSystem(), scenario.step_s, scenario.integrator.newton,
                                          jaw.getDiskForces());
       disk_settler.setRigidFrozen(true);
+      const auto settle_start = std::chrono::steady_clock::now();
       settle(&disk_settler, scenario.initial_pose.disk_settle_time_s);
       output::JsonValue settle_summary = output::JsonValue::object();
+      settle_summary.set("steps", disk_settler.getNumSteps())
+          .set("wall_time_s",
+               std::chrono::duration<double>(std::chrono::steady_clock::now() - settle_start).count());
       disk_settler.addStatistics(&settle_summary);
       summary.set("disk_settle_time_s", scenario.initial_pose.disk_settle_time_s)
           .set("disk_settle", std::move(settle_summary));
