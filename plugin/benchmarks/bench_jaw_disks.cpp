@@ -37,7 +37,6 @@
 // Speed is reported, never enforced; on the shared 2-core machine run it alone.
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <string>
 
