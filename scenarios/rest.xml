@@ -8,7 +8,7 @@
        rigid TMJ. The FEM-disk models: `--model models/parametric_jaw/parametric_jaw.urdf` (its
        disks do not yet carry a whole task: the opening cuts steps from t = 0.21 s) and, where
        ../shared is present, the converted anatomical `--model build/models/fem_jaw/fem_jaw.urdf`
-       (not yet run there). -->
+       (the whole rest runs there at 1 ms, gap 3.5 mm). -->
   <model file="../models/parametric_jaw/parametric_jaw_rigid.urdf"/>
   <time duration_s="2.0" step_s="0.001"/>
   <integrator type="backward-euler"/>
