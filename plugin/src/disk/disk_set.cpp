@@ -89,6 +89,11 @@ DiskSet::DiskSet(const model::JawModel& model, bool gravity) {
     JAWSIM_ASSERT(cartilage.layer != nullptr);
     fem::EfContactOptions options;
     options.area_mode = contact.area_mode;
+    // Every node within the search distance is queried each evaluation. Culling the clear ones
+    // (cull_outside_nodes, exact on the library's tests and 2.2x faster in contact on the
+    // anatomical opening) changed the default jaw's disk opening: it failed at t = 0.10 s
+    // instead of 0.21 s, its outputs not bit-identical there (not yet understood).
+    options.cull_outside_nodes = false;
     contacts_.push_back({contact.name, contact.disk, cartilage.body, cartilage.layer,
                          fem::ElasticFoundationLaw(cartilage.law, "cartilage '" + cartilage.name + "'"), options});
   }

@@ -196,8 +196,7 @@ void DiskBlock::addContactBlocks(int disk, const SimTK::State& trial, const disk
     const disk::DiskContactPair& pair = set.getContacts()[c];
     if (pair.disk != disk) continue;
     const fem::EfContactData& data = evaluation.contacts[c];
-    const fem::RigidPose pose = disks_.getBodyPose(trial, pair.body);
-    const Eigen::VectorXd& x = disks_.getNodePositions(trial, disk);
+    const Eigen::Matrix3d R_GB = disks_.getBodyPose(trial, pair.body).rotation;
     const double anticipation_m = kAnticipatedContactFraction * pair.law.getThickness();
     const double slope_at_contact = pair.law.getFoundationModulus() / pair.law.getThickness();
     for (size_t k = 0; k < body.surface_to_node.size(); ++k) {
@@ -210,16 +209,7 @@ void DiskBlock::addContactBlocks(int disk, const SimTK::State& trial, const disk
       } else if (anticipate && data.triangle[k] >= 0 && data.penetration_m[k] > -anticipation_m) {
         // A node about to touch gets the law's stiffness at first contact in the matrix (not in
         // the residual): Newton from outside the contact then cannot drive it deep in one update.
-        // Along its query's normal: the face normal, or at an edge or vertex its pseudo-normal
-        // (which, unlike an adjacent face's normal, does not depend on the BVH hint). A node the
-        // contact culled as clear has only a bound there: query it.
-        Eigen::Vector3d n(data.normal[3 * k], data.normal[3 * k + 1], data.normal[3 * k + 2]);
-        if (!data.queried[k]) {
-          const fem::EfNodePenetration q = fem::calcEfNodePenetration(*pair.layer, pose, x.segment<3>(3 * node),
-                                                                       data.triangle[k], anticipation_m);
-          if (q.triangle < 0 || !(q.penetration_m > -anticipation_m)) continue;
-          n = q.normal;
-        }
+        const Eigen::Vector3d n = R_GB * pair.layer->getTriangleNormals().col(data.triangle[k]);
         addBlock(node, h * h * slope_at_contact * body.surface.tributary_area_m2[k] * n * n.transpose());
       }
     }

@@ -3,8 +3,8 @@
 // contact evaluation culls and bounds: the matrix must not depend on it. A disk below the
 // mandible's plate moves towards it, away from it and tilts over warm-started evaluations; at
 // each, the matrix with predicted contacts equals the one from a cold (unculled) evaluation of the
-// same positions, in both area modes, while the warm evaluations did cull nodes whose bounds
-// alone would have put them in (or left them out of) the predicted set.
+// same positions, in both area modes, while the warm evaluations culled the nodes beyond the
+// search distance.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -55,7 +55,7 @@ TEST_P(DiskBlockAnticipation, PredictedContactsDoNotDependOnMotionCulling) {
   // the band, its bound still inside), then tilting and creeping back.
   const std::vector<std::pair<double, double>> motion = {
       {0, 0}, {0.05e-3, 0}, {-0.05e-3, 0}, {-0.02e-3, 0.01}, {0.02e-3, 0.015}, {0.04e-3, -0.01}, {0.07e-3, 0}};
-  int culled_inside = 0, culled_outside = 0, predicted = 0;
+  int culled = 0, predicted = 0;
   for (size_t s = 0; s < motion.size(); ++s) {
     const Eigen::Matrix3d tilt = Eigen::AngleAxisd(motion[s].second, Eigen::Vector3d::UnitX()).toRotationMatrix();
     Eigen::VectorXd x = x0;
@@ -76,14 +76,14 @@ TEST_P(DiskBlockAnticipation, PredictedContactsDoNotDependOnMotionCulling) {
       if (c.in_contact[k]) continue;
       const bool inside = c.penetration_m[k] > -anticipation_m;
       predicted += inside;
-      if (w.queried[k] || !(w.penetration_m[k] > -anticipation_m)) continue;
-      // Culled with a bound in the band: the block had to query it.
-      ++(inside ? culled_inside : culled_outside);
+      if (w.queried[k]) continue;
+      ++culled;
+      EXPECT_FALSE(inside) << "evaluation " << s << ": node " << k << " in the band was culled";
+      EXPECT_LE(w.penetration_m[k], -anticipation_m) << "evaluation " << s << ": node " << k;
     }
   }
   EXPECT_GT(predicted, 20);
-  EXPECT_GT(culled_inside, 5);
-  EXPECT_GT(culled_outside, 5);
+  EXPECT_GT(culled, 20) << "the warm evaluations culled nothing: the test does not test";
 }
 
 INSTANTIATE_TEST_SUITE_P(AreaModes, DiskBlockAnticipation,

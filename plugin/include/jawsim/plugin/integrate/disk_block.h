@@ -44,10 +44,7 @@ class DiskBlock {
  public:
   /// With `anticipate_contacts`, nodes closer to a layer than this fraction of its thickness, not
   /// yet touching it, get the law's first-contact stiffness K/h·A·nnᵀ in A (a predicted active
-  /// set; the residual stays exact, so only the convergence path changes). n is the node query's
-  /// normal (face normal, or edge / vertex pseudo-normal); a node that the contact evaluation
-  /// culled as clear is queried here (fem::calcEfNodePenetration), so the set and the matrix do
-  /// not depend on the culling. The stepper asks for
+  /// set; the residual stays exact, so only the convergence path changes). The stepper asks for
   /// it in a step's first matrix only, formed at the explicit predictor, which has not seen the
   /// contacts the step will make; a refresh later in the step is the exact tangent, since the
   /// predicted stiffness of a node that stays clear slows its convergence.
