@@ -225,6 +225,7 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
   const double search = options.search_distance_m > 0 ? options.search_distance_m : 2 * law.getThickness();
   const double cull_radius = search + (options.cull_margin_m > 0 ? options.cull_margin_m : search);
   const bool cull_outside = options.cull_outside_nodes;
+  const double exact_clearance = std::max(options.exact_clearance_m, 0.0);
   const bool shared = options.area_mode == EfAreaMode::kSharedPenetrating;
   const Eigen::Matrix3d& R = pose.rotation;
   const Eigen::Vector3d& p = pose.translation;
@@ -268,7 +269,7 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
       const Eigen::Map<const Eigen::Vector3d> last_query(&d.query_point_body[3 * i]);
       const double clearance = d.clearance_bound_m[i] - (y - last_query).norm();  // ≤ the current distance
       if (clearance > search) continue;  // culled: still beyond the search distance
-      if (cull_outside && clearance > 0 && !d.rim_feature[i]) {  // culled: cannot penetrate yet
+      if (cull_outside && clearance > exact_clearance && !d.rim_feature[i]) {  // culled: cannot penetrate yet
         d.penetration_m[i] = -clearance;
         culled_outside[i] = 1;
         any_culled_outside = true;

@@ -89,13 +89,14 @@ DiskSet::DiskSet(const model::JawModel& model, bool gravity) {
     JAWSIM_ASSERT(cartilage.layer != nullptr);
     fem::EfContactOptions options;
     options.area_mode = contact.area_mode;
-    // Every node within the search distance is queried each evaluation. Culling the clear ones
-    // (cull_outside_nodes, exact on the library's tests and 2.2x faster in contact on the
-    // anatomical opening) changed the default jaw's disk opening: it failed at t = 0.10 s
-    // instead of 0.21 s, its outputs not bit-identical there (not yet understood).
-    options.cull_outside_nodes = false;
-    contacts_.push_back({contact.name, contact.disk, cartilage.body, cartilage.layer,
-                         fem::ElasticFoundationLaw(cartilage.law, "cartilage '" + cartilage.name + "'"), options});
+    fem::ElasticFoundationLaw law(cartilage.law, "cartilage '" + cartilage.name + "'");
+    // The clear nodes that cannot penetrate yet are not queried (motion culling), except those
+    // that may be within the layer's thickness h of the face: DiskBlock's predicted contacts read
+    // the exact penetration and triangle of the clear nodes within h/4
+    // (DiskBlock::kAnticipatedContactFraction), so the results are those of a full query.
+    options.cull_outside_nodes = true;
+    options.exact_clearance_m = law.getThickness();
+    contacts_.push_back({contact.name, contact.disk, cartilage.body, cartilage.layer, law, options});
   }
   for (const model::DiskLigament& ligament : model.disk_ligaments) {
     const int num_nodes = disks_[ligament.disk].fem->numNodes();

@@ -198,6 +198,9 @@ void DiskBlock::addContactBlocks(int disk, const SimTK::State& trial, const disk
     const fem::EfContactData& data = evaluation.contacts[c];
     const Eigen::Matrix3d R_GB = disks_.getBodyPose(trial, pair.body).rotation;
     const double anticipation_m = kAnticipatedContactFraction * pair.law.getThickness();
+    // The clear nodes within the band must have been queried (not culled by motion): their
+    // penetration_m and triangle are then exact.
+    JAWSIM_ASSERT(!pair.options.cull_outside_nodes || pair.options.exact_clearance_m >= anticipation_m);
     const double slope_at_contact = pair.law.getFoundationModulus() / pair.law.getThickness();
     for (size_t k = 0; k < body.surface_to_node.size(); ++k) {
       const int node = body.surface_to_node[k];

@@ -276,7 +276,8 @@ INSTANTIATE_TEST_SUITE_P(AreaModes, EfMotionCulling,
 TEST(EfMotionCulling, TheNodeQueryGivesTheExactValueOfACulledNode) {
   // calcEfNodePenetration, hinted with the warm data's triangle, returns what a cold evaluation
   // finds for every node, culled or not; the culled nodes' bounds can be far from it (why a
-  // caller predicting contacts from penetration_m must query them: DiskBlock does).
+  // caller predicting contacts from penetration_m must query them or use exact_clearance_m,
+  // as DiskSet does).
   const CartilageLayer layer = makeBallLayer(true);
   const ElasticFoundationLaw law = makeLaw();
   const NodeSheet sheet = makeSheet(0.2e-3);
@@ -313,6 +314,48 @@ TEST(EfMotionCulling, TheNodeQueryGivesTheExactValueOfACulledNode) {
   }
   EXPECT_GT(culled, 40 * 500);
   EXPECT_GT(misleading_bounds, 20);
+}
+
+TEST(EfMotionCulling, NodesThatMayBeWithinTheExactClearanceAreQueried) {
+  // With exact_clearance_m = h/4 (DiskBlock's predicted-contact band), every clear node within
+  // h/4 of the face is queried in a warm evaluation (its penetration_m and closest feature those
+  // of a cold one), while the farther clear nodes are still culled.
+  const CartilageLayer layer = makeBallLayer(true);
+  const ElasticFoundationLaw law = makeLaw();
+  const NodeSheet sheet = makeSheet(0.2e-3);
+  const double band = 0.25 * kH;
+  EfContactOptions warm_options, cold_options;
+  warm_options.area_mode = cold_options.area_mode = EfAreaMode::kSharedPenetrating;
+  warm_options.exact_clearance_m = band;
+  cold_options.warm_start = false;
+  EfContactData warm;
+  int in_band = 0, culled = 0;
+  for (int s = 0; s < 40; ++s) {
+    const RigidPose pose = poseAt(s);
+    const Eigen::VectorXd x = nodesAt(sheet, s);
+    calcEfContact(layer, law, sheet.nodes, pose, x, Eigen::VectorXd(), RigidTwist(), warm_options, &warm);
+    EfContactData cold;
+    calcEfContact(layer, law, sheet.nodes, pose, x, Eigen::VectorXd(), RigidTwist(), cold_options, &cold);
+    expectSameOutputs(layer, warm, cold, "step " + std::to_string(s));
+    for (size_t i = 0; i < cold.in_contact.size(); ++i) {
+      if (!warm.queried[i]) {
+        ++culled;
+        ASSERT_LE(warm.penetration_m[i], -band) << "step " << s << " node " << i;
+        continue;
+      }
+      if (cold.in_contact[i] || !(cold.penetration_m[i] > -band)) continue;
+      ++in_band;
+      ASSERT_EQ(warm.penetration_m[i], cold.penetration_m[i]) << "step " << s << " node " << i;
+      ASSERT_EQ(featureOf(layer, warm, i), featureOf(layer, cold, i)) << "step " << s << " node " << i;
+    }
+    for (size_t i = 0; i < cold.in_contact.size(); ++i) {
+      if (!cold.in_contact[i] && cold.penetration_m[i] > -band) {
+        ASSERT_TRUE(warm.queried[i]) << "step " << s << " node " << i;
+      }
+    }
+  }
+  EXPECT_GT(in_band, 40 * 20);
+  EXPECT_GT(culled, 40 * 300);
 }
 
 TEST(EfMotionCulling, ANodeBesideTheRimIsNotCulledAsClear) {

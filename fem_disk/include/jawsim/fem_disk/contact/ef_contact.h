@@ -120,6 +120,12 @@ struct EfContactOptions {
   /// culled vertices of the triangles around the penetrating nodes are queried after all (a
   /// second pass), so that the region areas interpolate the same signed values.
   bool cull_outside_nodes = true;
+  /// With cull_outside_nodes, a node is culled only where its clearance bound D − moved exceeds
+  /// this distance [m] (≥ 0): every node that may be within it of the articular face (outside)
+  /// is queried, so its penetration_m and triangle are exact (for a caller that uses the clear
+  /// nodes near the face, e.g. predicted contacts within a band). 0: cull every node that cannot
+  /// penetrate yet.
+  double exact_clearance_m = 0;
 };
 
 /// Results of one evaluation, flat per-node arrays (N = number of nodes). Mutable per-step data.
