@@ -401,16 +401,6 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
   }
 }
 
-EfNodePenetration calcEfNodePenetration(const CartilageLayer& layer, const RigidPose& pose,
-                                        const Eigen::Vector3d& x_i, int hint, double max_distance_m) {
-  const NodeQuery q = queryNode(layer, pose.rotation.transpose() * (x_i - pose.translation), hint, max_distance_m);
-  EfNodePenetration result;
-  result.penetration_m = q.penetration;
-  result.triangle = q.triangle;
-  if (q.triangle >= 0) result.normal = pose.rotation * q.normal;
-  return result;
-}
-
 double requireNoDeepPenetration(const CartilageLayer& layer, const ElasticFoundationLaw& law, const RigidPose& pose,
                                 const Eigen::Ref<const Eigen::VectorXd>& x, const std::string& where) {
   JAWSIM_THROW_UNLESS(x.size() % 3 == 0 && x.allFinite(), where,

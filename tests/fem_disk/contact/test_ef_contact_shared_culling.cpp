@@ -273,71 +273,35 @@ INSTANTIATE_TEST_SUITE_P(AreaModes, EfMotionCulling,
                                   (param.param.open_cap ? "OpenCap" : "Ball");
                          });
 
-TEST(EfMotionCulling, TheNodeQueryGivesTheExactValueOfACulledNode) {
-  // calcEfNodePenetration, hinted with the warm data's triangle, returns what a cold evaluation
-  // finds for every node, culled or not; the culled nodes' bounds can be far from it (why a
-  // caller predicting contacts from penetration_m must query them or use exact_clearance_m,
-  // as DiskSet does).
-  const CartilageLayer layer = makeBallLayer(true);
-  const ElasticFoundationLaw law = makeLaw();
-  const NodeSheet sheet = makeSheet(0.2e-3);
-  EfContactOptions warm_options, cold_options;
-  warm_options.area_mode = cold_options.area_mode = EfAreaMode::kSharedPenetrating;
-  cold_options.warm_start = false;
-  const double search = 2 * kH, near = 0.25 * kH;
-  EfContactData warm;
-  int culled = 0, misleading_bounds = 0;
-  for (int s = 0; s < 40; ++s) {
-    const RigidPose pose = poseAt(s);
-    const Eigen::VectorXd x = nodesAt(sheet, s);
-    calcEfContact(layer, law, sheet.nodes, pose, x, Eigen::VectorXd(), RigidTwist(), warm_options, &warm);
-    EfContactData cold;
-    calcEfContact(layer, law, sheet.nodes, pose, x, Eigen::VectorXd(), RigidTwist(), cold_options, &cold);
-    for (size_t i = 0; i < cold.in_contact.size(); ++i) {
-      const Eigen::Vector3d xi = x.segment<3>(static_cast<Eigen::Index>(3 * i));
-      const EfNodePenetration q = calcEfNodePenetration(layer, pose, xi, warm.triangle[i], 2 * search);
-      if (std::isfinite(cold.penetration_m[i])) {
-        ASSERT_EQ(q.penetration_m, cold.penetration_m[i]) << "step " << s << " node " << i;
-        ASSERT_GE(q.triangle, 0);
-      } else {
-        ASSERT_TRUE(q.triangle < 0 || std::abs(q.penetration_m) > search) << "step " << s << " node " << i;
-      }
-      if (warm.queried[i]) continue;
-      ++culled;
-      misleading_bounds += warm.penetration_m[i] > -near && cold.penetration_m[i] <= -near;
-    }
-    // Beyond max_distance_m nothing is found.
-    const EfNodePenetration none =
-        calcEfNodePenetration(layer, pose, pose.rotation * Eigen::Vector3d(0, 0, 20e-3) + pose.translation, -1, 1e-3);
-    ASSERT_EQ(none.triangle, -1);
-    ASSERT_EQ(none.penetration_m, -std::numeric_limits<double>::infinity());
-  }
-  EXPECT_GT(culled, 40 * 500);
-  EXPECT_GT(misleading_bounds, 20);
-}
-
 TEST(EfMotionCulling, NodesThatMayBeWithinTheExactClearanceAreQueried) {
   // With exact_clearance_m = h/4 (DiskBlock's predicted-contact band), every clear node within
   // h/4 of the face is queried in a warm evaluation (its penetration_m and closest feature those
-  // of a cold one), while the farther clear nodes are still culled.
+  // of a cold one), while the farther clear nodes are still culled. Without it (the same motion,
+  // a second warm data) some culled nodes carry a bound inside the band though they lie outside
+  // it: why a caller predicting contacts from penetration_m needs the option, as DiskSet does.
   const CartilageLayer layer = makeBallLayer(true);
   const ElasticFoundationLaw law = makeLaw();
   const NodeSheet sheet = makeSheet(0.2e-3);
   const double band = 0.25 * kH;
-  EfContactOptions warm_options, cold_options;
-  warm_options.area_mode = cold_options.area_mode = EfAreaMode::kSharedPenetrating;
-  warm_options.exact_clearance_m = band;
+  EfContactOptions exact_options, bound_options, cold_options;
+  exact_options.area_mode = bound_options.area_mode = cold_options.area_mode = EfAreaMode::kSharedPenetrating;
+  exact_options.exact_clearance_m = band;
   cold_options.warm_start = false;
-  EfContactData warm;
-  int in_band = 0, culled = 0;
+  EfContactData warm, bounded;
+  int in_band = 0, culled = 0, misleading_bounds = 0;
   for (int s = 0; s < 40; ++s) {
     const RigidPose pose = poseAt(s);
     const Eigen::VectorXd x = nodesAt(sheet, s);
-    calcEfContact(layer, law, sheet.nodes, pose, x, Eigen::VectorXd(), RigidTwist(), warm_options, &warm);
+    auto evaluate = [&](const EfContactOptions& options, EfContactData* data) {
+      calcEfContact(layer, law, sheet.nodes, pose, x, Eigen::VectorXd(), RigidTwist(), options, data);
+    };
     EfContactData cold;
-    calcEfContact(layer, law, sheet.nodes, pose, x, Eigen::VectorXd(), RigidTwist(), cold_options, &cold);
+    evaluate(exact_options, &warm);
+    evaluate(bound_options, &bounded);
+    evaluate(cold_options, &cold);
     expectSameOutputs(layer, warm, cold, "step " + std::to_string(s));
     for (size_t i = 0; i < cold.in_contact.size(); ++i) {
+      if (!bounded.queried[i]) misleading_bounds += bounded.penetration_m[i] > -band && cold.penetration_m[i] <= -band;
       if (!warm.queried[i]) {
         ++culled;
         ASSERT_LE(warm.penetration_m[i], -band) << "step " << s << " node " << i;
@@ -356,6 +320,7 @@ TEST(EfMotionCulling, NodesThatMayBeWithinTheExactClearanceAreQueried) {
   }
   EXPECT_GT(in_band, 40 * 20);
   EXPECT_GT(culled, 40 * 300);
+  EXPECT_GT(misleading_bounds, 20);
 }
 
 TEST(EfMotionCulling, ANodeBesideTheRimIsNotCulledAsClear) {

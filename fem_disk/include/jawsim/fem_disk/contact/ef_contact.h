@@ -115,7 +115,7 @@ struct EfContactOptions {
   /// the layer's rim is excluded, see EfContactData::rim_feature) and is not queried. Its
   /// penetration_m is then −(D − moved), an upper bound of the true (negative) value, its
   /// closest_point / normal are not computed (zero) and its triangle is the last query's
-  /// (calcEfNodePenetration gives the exact value where a caller needs it). Contact decisions,
+  /// (exact_clearance_m keeps the nodes near the face exact). Contact decisions,
   /// forces, areas and Jacobians are exactly those of a full query: in shared-area mode the
   /// culled vertices of the triangles around the penetrating nodes are queried after all (a
   /// second pass), so that the region areas interpolate the same signed values.
@@ -192,24 +192,6 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
                    const RigidPose& pose, const Eigen::Ref<const Eigen::VectorXd>& x,
                    const Eigen::Ref<const Eigen::VectorXd>& v, const RigidTwist& twist,
                    const EfContactOptions& options, EfContactData* data);
-
-/// One node's query as calcEfContact makes it (the same values for the same hint): the signed
-/// penetration [m] of the world point `x_i` against `layer` at `pose` (> 0 penetrating,
-/// −distance outside), its closest articular triangle and the normal calcEfContact reports
-/// (EfContactData::normal), searched within `max_distance_m`, triangle `hint` (or −1) first.
-/// Nothing within max_distance_m: −∞, triangle −1, normal 0. For a caller that needs the exact
-/// value of a node that calcEfContact culled (EfContactData::queried 0), whose penetration_m is
-/// only a bound; pass its EfContactData::triangle as the hint.
-struct EfNodePenetration {
-  double penetration_m = -std::numeric_limits<double>::infinity();
-  int triangle = -1;
-  /// World, unit: the face normal (face feature), the edge / vertex pseudo-normal (a clear node
-  /// at an edge or vertex: the same whichever triangle sharing it is reported), or the contact
-  /// normal of a penetrating node.
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-};
-EfNodePenetration calcEfNodePenetration(const CartilageLayer& layer, const RigidPose& pose,
-                                        const Eigen::Vector3d& x_i, int hint, double max_distance_m);
 
 /// The initial-state check (issue 4, bad input): every node's signed penetration against the layer
 /// (unbounded search), and an InputError(where + ": node i", ...) naming the deepest node with
