@@ -108,25 +108,48 @@ class DiskForcesImpl : public SimTK::Force::Custom::Implementation {
     evaluation->contact_body_force_G.resize(contacts.size());
     evaluation->ligament_body_force_G.resize(ligaments.size());
     evaluation->node_force_N.resize(disks.size());
+    std::vector<bool> same_nodes(disks.size());
+    evaluation->input_x.resize(disks.size());
+    evaluation->input_v.resize(disks.size());
     for (size_t d = 0; d < disks.size(); ++d) {
       evaluation->node_force_N[d].setZero(disks[d].fem->numDofs());
+      const Eigen::VectorXd& x = getPositions(state, static_cast<int>(d));
+      const Eigen::VectorXd& v = getVelocities(state, static_cast<int>(d));
+      same_nodes[d] = evaluation->input_x[d].size() == x.size() && evaluation->input_x[d] == x &&
+                      evaluation->input_v[d] == v;
+      evaluation->input_x[d] = x;
+      evaluation->input_v[d] = v;
     }
+    const bool had_inputs = evaluation->input_pose.size() == contacts.size();
+    evaluation->input_pose.resize(contacts.size());
+    evaluation->input_twist.resize(contacts.size());
+    evaluation->contact_reused.assign(contacts.size(), false);
     Eigen::VectorXd surface_x, surface_v;
     for (size_t c = 0; c < contacts.size(); ++c) {
       const DiskContactPair& pair = contacts[c];
       const DiskBody& disk = disks[pair.disk];
-      const Eigen::VectorXd& x = getPositions(state, pair.disk);
-      const Eigen::VectorXd& v = getVelocities(state, pair.disk);
-      const int num_surface = static_cast<int>(disk.surface_to_node.size());
-      surface_x.resize(3 * num_surface);
-      surface_v.resize(3 * num_surface);
-      for (int k = 0; k < num_surface; ++k) {
-        surface_x.segment<3>(3 * k) = x.segment<3>(3 * disk.surface_to_node[k]);
-        surface_v.segment<3>(3 * k) = v.segment<3>(3 * disk.surface_to_node[k]);
-      }
+      const fem::RigidPose pose = getPose(state, pair.body);
+      const fem::RigidTwist twist = getTwist(state, pair.body);
       fem::EfContactData& data = evaluation->contacts[c];
-      fem::calcEfContact(*pair.layer, pair.law, disk.surface, getPose(state, pair.body), surface_x, surface_v,
-                         getTwist(state, pair.body), pair.options, &data);
+      const int num_surface = static_cast<int>(disk.surface_to_node.size());
+      if (had_inputs && same_nodes[pair.disk] && pose.rotation == evaluation->input_pose[c].rotation &&
+          pose.translation == evaluation->input_pose[c].translation &&
+          twist.linear == evaluation->input_twist[c].linear && twist.angular == evaluation->input_twist[c].angular) {
+        evaluation->contact_reused[c] = true;
+      } else {
+        const Eigen::VectorXd& x = getPositions(state, pair.disk);
+        const Eigen::VectorXd& v = getVelocities(state, pair.disk);
+        surface_x.resize(3 * num_surface);
+        surface_v.resize(3 * num_surface);
+        for (int k = 0; k < num_surface; ++k) {
+          surface_x.segment<3>(3 * k) = x.segment<3>(3 * disk.surface_to_node[k]);
+          surface_v.segment<3>(3 * k) = v.segment<3>(3 * disk.surface_to_node[k]);
+        }
+        fem::calcEfContact(*pair.layer, pair.law, disk.surface, pose, surface_x, surface_v, twist, pair.options,
+                           &data);
+        evaluation->input_pose[c] = pose;
+        evaluation->input_twist[c] = twist;
+      }
       Eigen::VectorXd& node_force = evaluation->node_force_N[pair.disk];
       for (int k = 0; k < num_surface; ++k) {
         if (!data.in_contact[k]) continue;

@@ -402,6 +402,8 @@ bool BackwardEulerStepper::acceptTrial(int iterations) {
     stats_.contact_s = times.contact_s;
     stats_.factorization_s = times.factorization_s;
     stats_.solve_s = times.solve_s;
+    stats_.contact_pairs_computed = times.contact_pairs_computed;
+    stats_.contact_pairs_kept = times.contact_pairs_kept;
   }
   records_.push_back(record);
   return true;

@@ -69,6 +69,7 @@ double DiskBlock::evaluateContacts(const SimTK::State& trial) {
   times_.contact_s += elapsed_s;
   contact_count_ = 0;
   for (const fem::EfContactData& data : evaluation.contacts) contact_count_ += data.num_contacts;
+  for (bool kept : evaluation.contact_reused) ++(kept ? times_.contact_pairs_kept : times_.contact_pairs_computed);
   return elapsed_s;
 }
 

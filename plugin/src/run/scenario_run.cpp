@@ -205,6 +205,8 @@ class BackwardEulerAdvancer final : public Advancer {
           .set("contact_nodes_max", static_cast<long long>(stats.max_contact_nodes))
           .set("contact_nodes_mean",
                stats.steps > 0 ? static_cast<double>(stats.contact_nodes) / static_cast<double>(stats.steps) : 0.0)
+          .set("contact_pairs_computed", stats.contact_pairs_computed)
+          .set("contact_pairs_kept", stats.contact_pairs_kept)
           .set("solver_time_breakdown_s", std::move(times));
     }
   }

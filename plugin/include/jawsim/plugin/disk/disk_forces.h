@@ -43,6 +43,17 @@ struct DiskEvaluation {
   /// applies to the layer's body, and the same for [ligaments].
   std::vector<SimTK::SpatialVec> contact_body_force_G;
   std::vector<SimTK::SpatialVec> ligament_body_force_G;
+
+  /// What this evaluation's contacts were computed from: [disks] the node positions and
+  /// velocities, [contacts] the layer body's pose and twist. A later evaluation in the same cache
+  /// entry keeps a contact's data whose inputs are all unchanged (bit for bit) instead of
+  /// recomputing it: the skull's contacts while only the mandible moves, as in the stepper's
+  /// finite-difference columns over the rigid mobilities.
+  std::vector<Eigen::VectorXd> input_x, input_v;
+  std::vector<fem::RigidPose> input_pose;
+  std::vector<fem::RigidTwist> input_twist;
+  /// [contacts] whether this evaluation kept the contact's data from the previous one.
+  std::vector<bool> contact_reused;
 };
 
 class DiskForces : public SimTK::Force::Custom {
