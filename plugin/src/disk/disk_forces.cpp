@@ -1,6 +1,11 @@
 #include "jawsim/plugin/disk/disk_forces.h"
 
+#include <algorithm>
 #include <utility>
+
+#if JAWSIM_HAVE_OPENMP
+#include <omp.h>
+#endif
 
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/plugin/simbody_conversions.h"
@@ -124,34 +129,50 @@ class DiskForcesImpl : public SimTK::Force::Custom::Implementation {
     evaluation->input_pose.resize(contacts.size());
     evaluation->input_twist.resize(contacts.size());
     evaluation->contact_reused.assign(contacts.size(), false);
-    Eigen::VectorXd surface_x, surface_v;
+    // Which contacts need computing; those are independent of each other (each writes its own
+    // data), so they run in parallel, and the results do not depend on the thread count.
+    std::vector<fem::RigidPose> poses(contacts.size());
+    std::vector<fem::RigidTwist> twists(contacts.size());
+    std::vector<int> to_compute;
+    for (size_t c = 0; c < contacts.size(); ++c) {
+      poses[c] = getPose(state, contacts[c].body);
+      twists[c] = getTwist(state, contacts[c].body);
+      const bool unchanged = had_inputs && same_nodes[contacts[c].disk] &&
+                             poses[c].rotation == evaluation->input_pose[c].rotation &&
+                             poses[c].translation == evaluation->input_pose[c].translation &&
+                             twists[c].linear == evaluation->input_twist[c].linear &&
+                             twists[c].angular == evaluation->input_twist[c].angular;
+      evaluation->contact_reused[c] = unchanged;
+      if (!unchanged) to_compute.push_back(static_cast<int>(c));
+    }
+    const int num_to_compute = static_cast<int>(to_compute.size());
+#if JAWSIM_HAVE_OPENMP
+    const int threads = std::min(2, omp_get_max_threads());  // two disks: two pairs at a time
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1 && num_to_compute > 1)
+#endif
+    for (int i = 0; i < num_to_compute; ++i) {
+      const int c = to_compute[i];
+      const DiskContactPair& pair = contacts[c];
+      const DiskBody& disk = disks[pair.disk];
+      const Eigen::VectorXd& x = getPositions(state, pair.disk);
+      const Eigen::VectorXd& v = getVelocities(state, pair.disk);
+      const int num_surface = static_cast<int>(disk.surface_to_node.size());
+      Eigen::VectorXd surface_x(3 * num_surface), surface_v(3 * num_surface);
+      for (int k = 0; k < num_surface; ++k) {
+        surface_x.segment<3>(3 * k) = x.segment<3>(3 * disk.surface_to_node[k]);
+        surface_v.segment<3>(3 * k) = v.segment<3>(3 * disk.surface_to_node[k]);
+      }
+      fem::calcEfContact(*pair.layer, pair.law, disk.surface, poses[c], surface_x, surface_v, twists[c],
+                         pair.options, &evaluation->contacts[c]);
+    }
     for (size_t c = 0; c < contacts.size(); ++c) {
       const DiskContactPair& pair = contacts[c];
       const DiskBody& disk = disks[pair.disk];
-      const fem::RigidPose pose = getPose(state, pair.body);
-      const fem::RigidTwist twist = getTwist(state, pair.body);
-      fem::EfContactData& data = evaluation->contacts[c];
-      const int num_surface = static_cast<int>(disk.surface_to_node.size());
-      if (had_inputs && same_nodes[pair.disk] && pose.rotation == evaluation->input_pose[c].rotation &&
-          pose.translation == evaluation->input_pose[c].translation &&
-          twist.linear == evaluation->input_twist[c].linear && twist.angular == evaluation->input_twist[c].angular) {
-        evaluation->contact_reused[c] = true;
-      } else {
-        const Eigen::VectorXd& x = getPositions(state, pair.disk);
-        const Eigen::VectorXd& v = getVelocities(state, pair.disk);
-        surface_x.resize(3 * num_surface);
-        surface_v.resize(3 * num_surface);
-        for (int k = 0; k < num_surface; ++k) {
-          surface_x.segment<3>(3 * k) = x.segment<3>(3 * disk.surface_to_node[k]);
-          surface_v.segment<3>(3 * k) = v.segment<3>(3 * disk.surface_to_node[k]);
-        }
-        fem::calcEfContact(*pair.layer, pair.law, disk.surface, pose, surface_x, surface_v, twist, pair.options,
-                           &data);
-        evaluation->input_pose[c] = pose;
-        evaluation->input_twist[c] = twist;
-      }
+      const fem::EfContactData& data = evaluation->contacts[c];
+      evaluation->input_pose[c] = poses[c];
+      evaluation->input_twist[c] = twists[c];
       Eigen::VectorXd& node_force = evaluation->node_force_N[pair.disk];
-      for (int k = 0; k < num_surface; ++k) {
+      for (size_t k = 0; k < disk.surface_to_node.size(); ++k) {
         if (!data.in_contact[k]) continue;
         node_force.segment<3>(3 * disk.surface_to_node[k]) += Eigen::Map<const Eigen::Vector3d>(&data.force[3 * k]);
       }
