@@ -7,6 +7,7 @@
 #include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/io/mesh_files.h"
@@ -23,6 +24,8 @@
 #include "jawsim/plugin/output/progress_reporter.h"
 #include "jawsim/plugin/run/scenario_run.h"
 #include "jawsim/plugin/scenario/scenario_reader.h"
+#include "jawsim/plugin/sweep/sweep_reader.h"
+#include "jawsim/plugin/sweep/sweep_run.h"
 #include "jawsim/plugin/model/model_loader.h"
 #include "jawsim/plugin/model/model_summary.h"
 #include "jawsim/plugin/version.h"
@@ -77,6 +80,23 @@ const char* kRunUsage =
     "  --model MODEL.urdf  run on this model instead of the scenario's\n"
     "  --strict            unknown model elements or attributes are errors, not warnings\n"
     "  --quiet             print only the final summary\n";
+const char* kSweepUsage =
+    "usage: jawsim sweep SWEEP.xml [--out DIR] [--jobs N] [--model MODEL.urdf] [--quiet]\n"
+    "\n"
+    "Runs the variants of one scenario that SWEEP.xml describes (docs/sweep-format.md), each as\n"
+    "its own 'jawsim run' in DIR/variants/<variant>/ (scenario.xml, run.log and the results),\n"
+    "N at a time, and collects every variant's figures into DIR/sweep.json, sweep.csv and\n"
+    "sweep.sto. A variant whose folder holds the same scenario.xml and a summary.json is not\n"
+    "run again, so an interrupted sweep resumes where it stopped.\n"
+    "\n"
+    "  --out DIR           output folder (default: results/<sweep name>)\n"
+    "  --jobs N            variants run at a time (default: the number of cores); with N > 1\n"
+    "                      each run gets OMP_NUM_THREADS=1 unless it is set\n"
+    "  --model MODEL.urdf  run every variant on this model instead of the sweep's or scenario's\n"
+    "  --quiet             no line per finished variant, only the final count\n"
+    "\n"
+    "Exit codes: 0 every variant completed, 1 some failed (their reasons are in sweep.json),\n"
+    "2 a bad sweep file or option (nothing is written).\n";
 const char* kValidateUsage =
     "usage: jawsim validate MODEL.urdf [--strict]\n"
     "\n"
@@ -320,6 +340,34 @@ int runRun(const std::vector<std::string>& args, std::ostream& out, Terminal ter
   return result.completed ? kExitOk : kExitRuntimeFailure;
 }
 
+int runSweepCommand(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  const ParsedArgs parsed = parseArgs(args, "sweep", {"--out", "--jobs", "--model"}, {"--quiet"});
+  if (parsed.help) {
+    out << kSweepUsage;
+    return kExitOk;
+  }
+  if (parsed.positional.size() != 1) throw UsageError("give exactly one SWEEP.xml", "sweep");
+  sweep::SweepOptions options;
+  options.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  if (const std::optional<std::string> jobs = parsed.option("--jobs")) {
+    const std::optional<int> count = xml::parseInt(*jobs);
+    if (!count || *count < 1 || *count > 256) throw UsageError("--jobs needs a whole number from 1 to 256", "sweep");
+    options.jobs = *count;
+  }
+  if (const std::optional<std::string> model = parsed.option("--model")) options.model_file = *model;
+  const sweep::Sweep spec = sweep::readSweep(parsed.positional.front());
+  options.out_dir = parsed.option("--out").value_or((std::filesystem::path("results") / spec.name).string());
+  if (!parsed.flag("--quiet")) options.progress = &out;
+  options.warnings = &err;
+  const sweep::SweepResult result = sweep::runSweep(spec, options);
+  const int total = result.num_completed + result.num_failed;
+  out << "sweep " << spec.name << ": " << result.num_completed << " of " << total << " variants completed";
+  if (result.num_failed > 0) out << ", " << result.num_failed << " failed";
+  if (result.num_reused > 0) out << " (" << result.num_reused << " from earlier runs)";
+  out << "\nresults: " << (options.out_dir / "sweep.csv").string() << "\n";
+  return result.num_failed == 0 ? kExitOk : kExitRuntimeFailure;
+}
+
 int runValidate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const ParsedArgs parsed = parseArgs(args, "validate", {}, {"--strict"});
   if (parsed.help) {
@@ -446,6 +494,8 @@ std::string usageText() {
          "                                          run a standalone FE problem (jawsim or FEBio)\n"
          "  run SCENARIO.xml [--out DIR] [--model MODEL.urdf]\n"
          "                                          run a forward-dynamics jaw experiment\n"
+         "  sweep SWEEP.xml [--out DIR] [--jobs N] [--model MODEL.urdf]\n"
+         "                                          run the variants of a scenario in parallel\n"
          "  mesh SURFACE -o OUT [--max-volume V] [--min-ratio Q] [--scale S]\n"
          "                                          tet-mesh a closed surface with tetgen\n"
          "  validate MODEL.urdf [--strict]          check a jaw model and print its summary\n"
@@ -477,6 +527,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (command == "mesh") return runMesh(rest, out);
     if (command == "fem") return runFem(rest, out);
     if (command == "run") return runRun(rest, out, terminal);
+    if (command == "sweep") return runSweepCommand(rest, out, err);
     if (command == "validate") return runValidate(rest, out, err);
     if (command == "convert") return runConvert(rest, out);
     if (command == "make-model") return runMakeModel(rest, out);

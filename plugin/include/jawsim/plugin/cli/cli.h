@@ -1,6 +1,6 @@
 #pragma once
 /// @file
-/// The `jawsim` command line (docs/cli.md): subcommands `run`, `validate`, `convert`, `mesh`,
+/// The `jawsim` command line (docs/cli.md): subcommands `run`, `sweep`, `validate`, `convert`, `mesh`,
 /// `fem`, `version`, `help`.
 /// Lives in the library so that tests can run it in-process; plugin/cli/main.cpp only calls
 /// runCli. Exit codes: 0 success, 1 runtime failure (a run that did not converge, an I/O
