@@ -99,6 +99,22 @@ TEST(SweepReader, TheProductRunsTheLastParameterFastestAndNamesVariantsByTheirVa
   EXPECT_EQ(findVariant(variants, "light"), -1);
 }
 
+TEST(SweepReader, TheDocumentedExampleReadsAndExpandsAsDocsSay) {
+  const std::string doc = test::readText(kSource / "docs/sweep-format.md");
+  const std::string example = test::extractFencedBlock(doc, "xml sweep-example");
+  ASSERT_FALSE(example.empty()) << "no ```xml sweep-example block in docs/sweep-format.md";
+  // Its relative paths are those of a file in sweeps/.
+  const Sweep sweep = parseSweep(example, "sweep-example.xml", kSource / "sweeps");
+  const std::vector<Variant> variants = expandVariants(sweep);
+  ASSERT_EQ(variants.size(), 16u);
+  EXPECT_EQ(variants[0].name, "c1_9e4__c2_9");
+  EXPECT_EQ(variants[1].name, "c1_9e4__c2_9e1");
+  EXPECT_EQ(variants[14].name, "c1_9e6__c2_9e4");
+  EXPECT_EQ(variants[15].name, "heavy_jaw");
+  EXPECT_EQ(sweep.duration_s, 0.2);
+  EXPECT_EQ(sweep.figures.size(), 3u);
+}
+
 TEST(SweepReader, TheMaterialStudyExpandsToFifteenRunsOfThePapersValuesOnBothDisks) {
   const Sweep sweep = readSweep(kSource / "sweeps/material_sensitivity.xml");
   EXPECT_EQ(sweep.scenario_file, (kSource / "scenarios/open.xml").lexically_normal());
