@@ -1,14 +1,13 @@
 #include "jawsim/plugin/sweep/sweep_run.h"
 
 #include <cstdio>
-#include <fstream>
 #include <map>
-#include <sstream>
+#include <algorithm>
 
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/io/atomic_file.h"
-#include "jawsim/plugin/output/json_reader.h"
 #include "jawsim/plugin/sweep/process_pool.h"
+#include "jawsim/plugin/sweep/run_outcome.h"
 #include "jawsim/plugin/sweep/sweep_figures.h"
 #include "jawsim/plugin/sweep/variant_expansion.h"
 #include "jawsim/plugin/sweep/variant_scenario.h"
@@ -17,52 +16,8 @@
 namespace jawsim::plugin::sweep {
 
 namespace fs = std::filesystem;
-using output::JsonValue;
 
 namespace {
-
-/// What a run folder's summary.json says, when it holds a readable one with a final status.
-struct RunSummary {
-  bool completed = false;
-  std::string error;                   ///< the summary's "error" of a failed run
-  std::optional<double> wall_time_s;   ///< the summary's "wall_time_s"
-};
-
-std::optional<RunSummary> readRunSummary(const fs::path& dir) {
-  std::error_code error;
-  if (!fs::is_regular_file(dir / "summary.json", error)) return std::nullopt;
-  JsonValue summary;
-  try {
-    summary = output::readJsonFile(dir / "summary.json");
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
-  const JsonValue* status = summary.find("status");
-  if (status == nullptr || status->kind() != JsonValue::Kind::kString ||
-      (status->asString() != "completed" && status->asString() != "failed")) {
-    return std::nullopt;
-  }
-  RunSummary run;
-  run.completed = status->asString() == "completed";
-  if (const JsonValue* message = summary.find("error"); message && message->kind() == JsonValue::Kind::kString) {
-    run.error = message->asString();
-  }
-  if (const JsonValue* wall = summary.find("wall_time_s"); wall && wall->kind() == JsonValue::Kind::kNumber) {
-    run.wall_time_s = wall->asNumber();
-  }
-  return run;
-}
-
-/// The last non-empty line of a log file ("" when none).
-std::string readLastLine(const fs::path& log) {
-  std::ifstream in(log, std::ios::binary);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") != std::string::npos) last = line;
-  }
-  return last;
-}
 
 bool hasSameText(const fs::path& path, const std::string& text) {
   std::error_code error;
@@ -71,34 +26,6 @@ bool hasSameText(const fs::path& path, const std::string& text) {
     return xml::readTextFile(path) == text;
   } catch (const std::exception&) {
     return false;
-  }
-}
-
-/// The row's status from a child's end, its summary.json and its run.log.
-void classifyEndedRun(const ProcessOutcome& outcome, const fs::path& dir, SweepRow* row) {
-  row->wall_time_s = outcome.wall_time_s;
-  if (!outcome.started || !outcome.start_error.empty()) {
-    row->reason = outcome.start_error;
-    return;
-  }
-  const std::optional<RunSummary> summary = readRunSummary(dir);
-  if (summary && summary->wall_time_s) row->wall_time_s = *summary->wall_time_s;
-  const std::string last_line = readLastLine(dir / "run.log");
-  if (outcome.exited && outcome.exit_code == 0) {
-    row->completed = summary && summary->completed;
-    if (!row->completed) row->reason = "jawsim run exited with 0 but left no completed summary.json";
-    return;
-  }
-  if (summary && !summary->completed) {
-    row->reason = summary->error.empty() ? "the run failed (summary.json gives no reason)" : summary->error;
-    return;
-  }
-  row->reason = outcome.exited ? "jawsim run exited with " + std::to_string(outcome.exit_code)
-                               : "jawsim run was killed by " + signalName(outcome.signal);
-  // The child's own error line, without the "jawsim: error: " that every error line starts with.
-  const std::string prefix = "jawsim: error: ";
-  if (!last_line.empty()) {
-    row->reason += ": " + (last_line.rfind(prefix, 0) == 0 ? last_line.substr(prefix.size()) : last_line);
   }
 }
 
@@ -182,12 +109,12 @@ SweepResult runSweep(const Sweep& sweep, const SweepOptions& options) {
   std::vector<int> to_run;
   for (int v = 0; v < num_variants; ++v) {
     const fs::path dir = options.out_dir / table.rows[v].dir;
-    const std::optional<RunSummary> earlier =
-        hasSameText(dir / "scenario.xml", scenario_texts[v]) ? readRunSummary(dir) : std::nullopt;
+    const std::optional<RunRecord> earlier =
+        hasSameText(dir / "scenario.xml", scenario_texts[v]) ? readFinishedRun(dir) : std::nullopt;
     if (earlier) {
       SweepRow& row = table.rows[v];
       row.completed = earlier->completed;
-      row.reason = earlier->completed ? "" : earlier->error;
+      row.reason = earlier->reason;
       row.wall_time_s = earlier->wall_time_s.value_or(0.0);
       ++result.num_reused;
       if (options.progress) {
@@ -219,7 +146,10 @@ SweepResult runSweep(const Sweep& sweep, const SweepOptions& options) {
   }
   runProcessPool(jobs, parallel, [&](const ProcessOutcome& outcome, const PoolState& state) {
     SweepRow& row = table.rows[to_run[outcome.job]];
-    classifyEndedRun(outcome, options.out_dir / row.dir, &row);
+    const RunRecord run = describeEndedRun(outcome, options.out_dir / row.dir);
+    row.completed = run.completed;
+    row.reason = run.reason;
+    row.wall_time_s = run.wall_time_s.value_or(outcome.wall_time_s);
     if (options.progress) {
       *options.progress << "[" << ++finished << "/" << num_variants << "] " << row.name
                         << (row.completed ? " completed in " : " failed after ")
