@@ -6,6 +6,9 @@
      the default jaw's disks are meshed from their surfaces alone (about 7.7k tets each). The
      models keep the disk surfaces as they are (preserve_surface="true"; the default jaw's have
      a mean edge of 0.58 mm), so the refinement is of the interior.
+     Cost (measured on the 2-core development machine): at 0.5 mm each disk of the default jaw
+     has about 38k tets, and its 0.05 s disk settle and first 5 ms took 46 s; the tet count
+     grows about as 1/edge^3 (0.3 mm: about 4.6 times as many), the cost faster.
 
      The first 0.2 s of the maximum opening: the default jaw's disks run that far without a step
      cut (models/README.md), so every mesh is compared over the same motion. Remove <time> for
