@@ -61,6 +61,35 @@ fs::path findModel(const Sweep& sweep, const SweepOptions& options) {
   return model;
 }
 
+/// Fills in the figures of the completed variants (a failed run's figures stay empty) and warns
+/// once per figure and problem.
+void collectFigures(const Sweep& sweep, const std::vector<Variant>& variants, const SweepOptions& options,
+                    SweepTable* table) {
+  const int reference = sweep.reference ? findVariant(variants, *sweep.reference) : -1;
+  const bool reference_completed = reference >= 0 && table->rows[reference].completed;
+  const fs::path reference_dir = reference >= 0 ? options.out_dir / table->rows[reference].dir : fs::path();
+  for (std::size_t f = 0; f < sweep.figures.size(); ++f) {
+    std::map<std::string, int> problems;  // problem → how many variants
+    for (SweepRow& row : table->rows) {
+      if (!row.completed) continue;
+      FigureValue value;
+      if (needsReference(sweep.figures[f]) && !reference_completed) {
+        value.problem = "the reference variant " + *sweep.reference + " failed";
+      } else {
+        value = calcFigure(sweep.figures[f], options.out_dir / row.dir, reference_completed ? &reference_dir : nullptr);
+      }
+      row.figures[f] = value.value;
+      if (!value.problem.empty()) ++problems[value.problem];
+    }
+    if (options.warnings) {
+      for (const auto& [problem, count] : problems) {
+        *options.warnings << "jawsim: warning: figure " << sweep.figures[f].name << " (" << sweep.figures[f].source
+                          << "): " << problem << " (" << count << " variant" << (count == 1 ? "" : "s") << ")\n";
+      }
+    }
+  }
+}
+
 }  // namespace
 
 SweepResult runSweep(const Sweep& sweep, const SweepOptions& options) {
@@ -158,30 +187,7 @@ SweepResult runSweep(const Sweep& sweep, const SweepOptions& options) {
     }
   });
 
-  // The figures of the completed variants (a failed run's figures stay empty).
-  const int reference = sweep.reference ? findVariant(variants, *sweep.reference) : -1;
-  const bool reference_completed = reference >= 0 && table.rows[reference].completed;
-  const fs::path reference_dir = reference >= 0 ? options.out_dir / table.rows[reference].dir : fs::path();
-  for (std::size_t f = 0; f < sweep.figures.size(); ++f) {
-    std::map<std::string, int> problems;  // problem → how many variants
-    for (SweepRow& row : table.rows) {
-      if (!row.completed) continue;
-      FigureValue value;
-      if (needsReference(sweep.figures[f]) && !reference_completed) {
-        value.problem = "the reference variant " + *sweep.reference + " failed";
-      } else {
-        value = calcFigure(sweep.figures[f], options.out_dir / row.dir, reference_completed ? &reference_dir : nullptr);
-      }
-      row.figures[f] = value.value;
-      if (!value.problem.empty()) ++problems[value.problem];
-    }
-    if (options.warnings) {
-      for (const auto& [problem, count] : problems) {
-        *options.warnings << "jawsim: warning: figure " << sweep.figures[f].name << " (" << sweep.figures[f].source
-                          << "): " << problem << " (" << count << " variant" << (count == 1 ? "" : "s") << ")\n";
-      }
-    }
-  }
+  collectFigures(sweep, variants, options, &table);
   for (const SweepRow& row : table.rows) (row.completed ? result.num_completed : result.num_failed) += 1;
   writeSweepTable(table, options.out_dir);
   return result;
