@@ -240,6 +240,7 @@ TEST(SweepCli, AFailingVariantIsAFailedRowWithItsReasonAndTheOthersComplete) {
   </variant>
   <variant name="good"/>
   <figure name="max_gap_m" summary="max_interincisal_gap_m"/>
+  <figure name="disk_tets" summary="disks.left.tets"/>
 </sweep>
 )");
   const fs::path out = test::scratchFolder() / "failing";
@@ -248,6 +249,11 @@ TEST(SweepCli, AFailingVariantIsAFailedRowWithItsReasonAndTheOthersComplete) {
   EXPECT_NE(result.out.find("] bad failed after "), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("] good completed in "), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("1 of 2 variants completed, 1 failed"), std::string::npos) << result.out;
+  // The rigid model's summary has no disks: a warning naming the figure's line, an empty value.
+  EXPECT_NE(result.err.find("jawsim: warning: figure disk_tets (" + sweep.string() +
+                            ":10 <figure>): summary.json has no 'disks.left.tets' (1 variant)"),
+            std::string::npos)
+      << result.err;
 
   const JsonValue table = jawsim::plugin::output::readJsonFile(out / "sweep.json");
   const std::vector<JsonValue>& variants = member(table, "variants").items();
@@ -262,7 +268,8 @@ TEST(SweepCli, AFailingVariantIsAFailedRowWithItsReasonAndTheOthersComplete) {
             summaryNumber(out / "variants/good", "max_interincisal_gap_m"));
   EXPECT_FALSE(fs::exists(out / "variants/bad/summary.json"));
   const std::string csv = test::readText(out / "sweep.csv");
-  EXPECT_NE(csv.find("\nbad,failed,\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\nbad,failed,,\n"), std::string::npos) << csv;
+  EXPECT_TRUE(member(member(variants[1], "figures"), "disk_tets").isNull());
   EXPECT_NE(csv.find("\ngood,completed,0."), std::string::npos) << csv;
 }
 
