@@ -121,6 +121,15 @@ TEST(ShippedScenarios, ClenchHoldsTheJawInOcclusionWithAPositiveBiteForce) {
   for (double g : gap) EXPECT_LT(g, 4e-3) << "clenching must not open the jaw";
   EXPECT_GT(bite.back(), 50.0) << "at half excitation the closers press the teeth together";
   for (size_t k = 1; k < bite.size(); ++k) EXPECT_GE(bite[k], 0.0);
+  // The condyles load the eminences superiorly and anteriorly (the skull's force on the mandible,
+  // tmj_*_F, points down and back: −z, +y), and carry a good part of what the closers pull.
+  for (const char* side : {"left", "right"}) {
+    const std::string tmj = std::string("tmj_") + side + "_F_";
+    const double fy = column(run.contact, tmj + "y_N").back(), fz = column(run.contact, tmj + "z_N").back();
+    EXPECT_LT(fz, -0.1 * bite.back()) << side;
+    EXPECT_GT(fy, 0.0) << side;
+    EXPECT_LT(fy, -fz) << side << ": mostly superior";
+  }
 }
 
 TEST(ShippedScenarios, RestLetsTheJawDropUnderGravity) {
