@@ -363,7 +363,33 @@ void writeVtu(const std::string& path, const TriMesh& mesh, const VtuFields& fie
   writeUnstructuredGrid<3>(path, mesh.vertices, mesh.triangles, kVtkTriangle, fields);
 }
 
-TetMesh readVtu(const std::string& path, VtuFields* fields) {
+namespace {
+
+/// The cells a reader accepts: one linear VTK type with its corner count and wording.
+struct CellKind {
+  int vtk_type;
+  const char* only_message;  ///< "only linear tetrahedra (VTK_TETRA = 10) are"
+  const char* only_fix;
+  const char* corner_words;  ///< "4 nodes per tetrahedron"
+  const char* plural;        ///< "tetrahedra"
+  const char* no_cells_fix;
+};
+
+const CellKind kTetKind{kVtkTetra, "only linear tetrahedra (VTK_TETRA = 10) are",
+                        "export a mesh of linear tetrahedra only (a surface must first be "
+                        "meshed, e.g. with 'jawsim mesh'; quadratic tets must be linear)",
+                        "4 nodes per tetrahedron", "tetrahedra",
+                        "save the tetrahedral mesh, not just its points"};
+const CellKind kTriangleKind{kVtkTriangle, "only linear triangles (VTK_TRIANGLE = 5) are",
+                             "export the surface as triangles only (triangulate polygons and "
+                             "quads first, e.g. ParaView's Triangulate filter)",
+                             "3 nodes per triangle", "triangles",
+                             "save the triangle surface, not just its points"};
+
+template <int kCorners>
+void readUnstructuredGrid(const std::string& path, const CellKind& kind, VtuFields* fields,
+                          Eigen::Matrix3Xd* points_out,
+                          Eigen::Matrix<int, kCorners, Eigen::Dynamic>* cells_out) {
   const std::string text = io_detail::readWholeFile(path);
   // Appended raw data may contain '<' bytes, so refuse it before parsing the XML.
   const std::size_t appended = text.find("<AppendedData");
@@ -408,9 +434,8 @@ TetMesh readVtu(const std::string& path, VtuFields* fields) {
   const long long num_points = readCountAttribute(path, piece, "NumberOfPoints");
   const long long num_cells = readCountAttribute(path, piece, "NumberOfCells");
   JAWSIM_THROW_UNLESS(num_cells > 0, path + ":" + std::to_string(piece.line),
-                      "the grid has no cells", "save the tetrahedral mesh, not just its points");
+                      "the grid has no cells", kind.no_cells_fix);
 
-  TetMesh mesh;
   {
     const XmlElement& points = requireChild(path, piece, "Points");
     const XmlElement& array = requireChild(path, points, "DataArray");
@@ -422,9 +447,9 @@ TetMesh readVtu(const std::string& path, VtuFields* fields) {
                         "has " + std::to_string(coordinates.size()) + " coordinates for " +
                             std::to_string(num_points) + " points",
                         "re-export the file");
-    mesh.nodes = Eigen::Map<const Eigen::Matrix3Xd>(coordinates.data(), 3, num_points);
+    *points_out = Eigen::Map<const Eigen::Matrix3Xd>(coordinates.data(), 3, num_points);
     for (long long k = 0; k < num_points; ++k) {
-      JAWSIM_THROW_UNLESS(mesh.nodes.col(k).allFinite(),
+      JAWSIM_THROW_UNLESS(points_out->col(k).allFinite(),
                           arrayLabel(path, array) + ": point " + std::to_string(k),
                           "a coordinate is not finite", "repair the mesh");
     }
@@ -449,13 +474,12 @@ TetMesh readVtu(const std::string& path, VtuFields* fields) {
                          "re-export the file");
       }
       const int cell_type = static_cast<int>(type_value);
-      if (cell_type != kVtkTetra) {
+      if (cell_type != kind.vtk_type) {
         throw InputError(arrayLabel(path, types_array) + ": cell " + std::to_string(e),
                          "cell type " + std::to_string(cell_type) + " (" +
-                             vtkCellTypeName(cell_type) +
-                             ") is not supported; only linear tetrahedra (VTK_TETRA = 10) are",
-                         "export a mesh of linear tetrahedra only (a surface must first be "
-                         "meshed, e.g. with 'jawsim mesh'; quadratic tets must be linear)");
+                             vtkCellTypeName(cell_type) + ") is not supported; " +
+                             kind.only_message,
+                         kind.only_fix);
       }
     }
     const XmlElement& offsets_array = requireNamedArray(path, cells, "offsets");
@@ -466,30 +490,30 @@ TetMesh readVtu(const std::string& path, VtuFields* fields) {
                             std::to_string(num_cells) + " cells",
                         "re-export the file");
     for (long long e = 0; e < num_cells; ++e) {
-      JAWSIM_THROW_UNLESS(offsets[static_cast<std::size_t>(e)] == 4.0 * static_cast<double>(e + 1),
+      JAWSIM_THROW_UNLESS(offsets[static_cast<std::size_t>(e)] == kCorners * static_cast<double>(e + 1),
                           arrayLabel(path, offsets_array) + ": cell " + std::to_string(e),
                           "offset " + formatNumber(offsets[static_cast<std::size_t>(e)]) +
-                              " does not match 4 nodes per tetrahedron",
+                              " does not match " + kind.corner_words,
                           "re-export the file");
     }
     const XmlElement& connectivity_array = requireNamedArray(path, cells, "connectivity");
     const std::vector<double> connectivity = readDataArray(path, connectivity_array, layout);
-    JAWSIM_THROW_UNLESS(static_cast<long long>(connectivity.size()) == 4 * num_cells,
+    JAWSIM_THROW_UNLESS(static_cast<long long>(connectivity.size()) == kCorners * num_cells,
                         arrayLabel(path, connectivity_array),
                         "has " + std::to_string(connectivity.size()) + " entries for " +
-                            std::to_string(num_cells) + " tetrahedra",
+                            std::to_string(num_cells) + " " + kind.plural,
                         "re-export the file");
-    mesh.tets.resize(4, num_cells);
+    cells_out->resize(kCorners, num_cells);
     for (long long e = 0; e < num_cells; ++e) {
-      for (int c = 0; c < 4; ++c) {
-        const double node = connectivity[static_cast<std::size_t>(4 * e + c)];
+      for (int c = 0; c < kCorners; ++c) {
+        const double node = connectivity[static_cast<std::size_t>(kCorners * e + c)];
         if (!(node >= 0 && node < static_cast<double>(num_points)) || node != std::floor(node)) {
           throw InputError(arrayLabel(path, connectivity_array) + ": cell " + std::to_string(e),
                            "node index " + formatNumber(node) + " is outside [0, " +
                                std::to_string(num_points) + ")",
                            "re-export the file");
         }
-        mesh.tets(c, e) = static_cast<int>(node);
+        (*cells_out)(c, e) = static_cast<int>(node);
       }
     }
   }
@@ -498,6 +522,19 @@ TetMesh readVtu(const std::string& path, VtuFields* fields) {
     readFieldSection(path, piece.child("PointData"), num_points, layout, fields->point_data);
     readFieldSection(path, piece.child("CellData"), num_cells, layout, fields->cell_data);
   }
+}
+
+}  // namespace
+
+TetMesh readVtu(const std::string& path, VtuFields* fields) {
+  TetMesh mesh;
+  readUnstructuredGrid<4>(path, kTetKind, fields, &mesh.nodes, &mesh.tets);
+  return mesh;
+}
+
+TriMesh readSurfaceVtu(const std::string& path, VtuFields* fields) {
+  TriMesh mesh;
+  readUnstructuredGrid<3>(path, kTriangleKind, fields, &mesh.vertices, &mesh.triangles);
   return mesh;
 }
 

@@ -123,6 +123,28 @@ TEST(VtuIo, SurfaceIsWrittenAsTrianglesAndRefusedAsTetMesh) {
       {dir.file("s.vtu"), "cell 0", "cell type 5 (triangle)", "VTK_TETRA = 10", "Fix:"});
 }
 
+TEST(VtuIo, SurfaceRoundTripWithFieldsIsBitExactAndATetMeshIsRefusedAsSurface) {
+  ScratchDirectory dir;
+  const TriMesh sphere = makeIcosphere(0.003, 1);
+  std::vector<double> pressure(sphere.vertices.row(0).begin(), sphere.vertices.row(0).end());
+  std::vector<double> area(static_cast<std::size_t>(sphere.numTriangles()));
+  for (std::size_t t = 0; t < area.size(); ++t) area[t] = 0.1 * static_cast<double>(t) + 1.0 / 3.0;
+  writeVtu(dir.file("s.vtu"), sphere, {{{"contact_pressure_pa", 1, pressure}}, {{"area", 1, area}}});
+  VtuFields back;
+  const TriMesh read = readSurfaceVtu(dir.file("s.vtu"), &back);
+  EXPECT_EQ(read.vertices, sphere.vertices);  // %.17g: bit exact
+  EXPECT_EQ(read.triangles, sphere.triangles);
+  ASSERT_EQ(back.point_data.size(), 1u);
+  EXPECT_EQ(back.point_data[0].name, "contact_pressure_pa");
+  EXPECT_EQ(back.point_data[0].values, pressure);
+  ASSERT_EQ(back.cell_data.size(), 1u);
+  EXPECT_EQ(back.cell_data[0].values, area);
+
+  writeVtu(dir.file("t.vtu"), makeBoxTetMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d::Ones(), Eigen::Vector3i::Ones()));
+  expectInputError([&] { readSurfaceVtu(dir.file("t.vtu")); },
+                   {dir.file("t.vtu"), "cell 0", "cell type 10 (tetra)", "VTK_TRIANGLE = 5", "Fix:"});
+}
+
 TEST(VtuIo, ReadsHandWrittenAsciiFile) {
   ScratchDirectory dir;
   writeFile(dir.file("a.vtu"),

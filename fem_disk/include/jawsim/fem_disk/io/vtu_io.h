@@ -44,4 +44,9 @@ void writeVtu(const std::string& path, const TriMesh& mesh, const VtuFields& fie
 /// type), and compressed or appended data (saying how to re-export the file).
 TetMesh readVtu(const std::string& path, VtuFields* fields = nullptr);
 
+/// Reads a triangle surface, and optionally its point and cell fields, as readVtu reads a tet
+/// mesh (what writeVtu writes for a TriMesh, e.g. a run's cartilage frames): every cell must be
+/// a linear triangle (type 5). Throws InputError like readVtu, naming other cell types.
+TriMesh readSurfaceVtu(const std::string& path, VtuFields* fields = nullptr);
+
 }  // namespace jawsim::fem
