@@ -1,6 +1,7 @@
 # jawsim::plugin and the `jawsim` executable.
 find_package(tinyxml2 REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(ZLIB REQUIRED)  # deflate for the PNG pictures of `jawsim report`
 if(NOT TARGET jawsim_simbody)
   message(FATAL_ERROR "jawsim: the plugin needs Simbody 3.7 (Debian: libsimbody-dev)")
 endif()
@@ -13,7 +14,7 @@ target_include_directories(plugin PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(plugin PUBLIC jawsim::fem_disk tinyxml2::tinyxml2 jawsim_simbody
-                             PRIVATE urdfdom::urdfdom_model
+                             PRIVATE urdfdom::urdfdom_model ZLIB::ZLIB
                              PRIVATE $<BUILD_INTERFACE:jawsim_warnings>)
 target_compile_definitions(plugin PRIVATE JAWSIM_VERSION="${PROJECT_VERSION}")
 # `jawsim convert` defaults to the build's shared data folder (only the CLI source needs it).

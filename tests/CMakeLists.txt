@@ -7,6 +7,7 @@ if(JAWSIM_BUILD_PLUGIN)
   jawsim_add_tests_in(scenarios LIBS jawsim::plugin LABELS scenarios)
   # Plugin and scenario tests may run the built `jawsim` executable and read the model that the
   # build converts from ../shared (when the data is there).
+  find_package(ZLIB REQUIRED)  # the report tests decode the PNGs they check
   get_property(_jawsim_test_targets DIRECTORY PROPERTY BUILDSYSTEM_TARGETS)
   foreach(_target ${_jawsim_test_targets})
     if(_target MATCHES "^(plugin|scenarios)_")
@@ -15,6 +16,9 @@ if(JAWSIM_BUILD_PLUGIN)
         add_dependencies(${_target} fem_jaw_model)
       endif()
       target_compile_definitions(${_target} PRIVATE JAWSIM_EXECUTABLE="$<TARGET_FILE:jawsim>")
+    endif()
+    if(_target MATCHES "^plugin_report_")
+      target_link_libraries(${_target} PRIVATE ZLIB::ZLIB)
     endif()
   endforeach()
 endif()
