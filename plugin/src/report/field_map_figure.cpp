@@ -17,6 +17,9 @@ constexpr int kFooterHeight = 26;
 constexpr int kBarAreaWidth = 150;
 constexpr int kBarWidth = 26;
 
+/// 2, or 1 when the text is wider than `room` at 2.
+int fitScale(const std::string& text, int room) { return Canvas::getTextWidth(text, 2) <= room ? 2 : 1; }
+
 std::string formatDisplay(double value) {
   char text[64];
   std::snprintf(text, sizeof text, std::abs(value) >= 100 ? "%.0f" : "%.3g", value);
@@ -71,7 +74,8 @@ Canvas renderFieldMapFigure(const FieldMapFigure& figure, int width, int height)
   std::vector<Eigen::Matrix2d> bounds;
   for (std::size_t k = 0; k < figure.panels.size(); ++k) {
     const FieldMapPanel& panel = figure.panels[k];
-    bounds.push_back(calcScreenBounds(panel.surface_m, getOrthographicView(panel.view)));
+    bounds.push_back(panel.fit_bounds_uv.isZero() ? calcScreenBounds(panel.surface_m, getOrthographicView(panel.view))
+                                                  : panel.fit_bounds_uv);
     if (panel.surface_m.numVertices() == 0) continue;
     px_per_m = std::min(px_per_m, calcFittingScale(bounds.back().col(1) - bounds.back().col(0), layout.panels[k], 8));
   }
@@ -86,7 +90,8 @@ Canvas renderFieldMapFigure(const FieldMapFigure& figure, int width, int height)
       renderSurfaceField(&canvas, &depth, viewport, calcCentredMapping(bounds[k], viewport, px_per_m), view,
                          panel.surface_m, panel.values, range);
     }
-    canvas.drawText((viewport.x0 + viewport.x1) / 2, viewport.y1 + 6, panel.caption, kBlack, 2, HAlign::kCenter);
+    canvas.drawText((viewport.x0 + viewport.x1) / 2, viewport.y1 + 6, panel.caption, kBlack,
+                    fitScale(panel.caption, viewport.getWidth()), HAlign::kCenter);
   }
   // A 5 mm scale bar in the lower left of the first panel.
   if (!layout.panels.empty() && px_per_m > 1) {
@@ -134,8 +139,8 @@ Canvas renderFieldMapFigure(const FieldMapFigure& figure, int width, int height)
     canvas.drawText(title_x, bar.y1 + 12, "max " + formatDisplay(peak * figure.display_per_si), kBlack, 2,
                     HAlign::kCenter);
   }
-  canvas.drawText(width / 2 - kBarAreaWidth / 2, height - 8, figure.footer, {70, 70, 70}, 2, HAlign::kCenter,
-                  VAlign::kBottom);
+  canvas.drawText(width / 2 - kBarAreaWidth / 2, height - 8, figure.footer, {70, 70, 70},
+                  fitScale(figure.footer, width - kBarAreaWidth - 10), HAlign::kCenter, VAlign::kBottom);
   return canvas;
 }
 

@@ -118,11 +118,24 @@ PlotArea drawLineChart(Canvas* canvas, const PixelRect& frame, const LineChart& 
   for (LegendCorner corner :
        {LegendCorner::kTopRight, LegendCorner::kTopLeft, LegendCorner::kBottomRight, LegendCorner::kBottomLeft}) {
     const PixelRect box = calcLegendRect(area, entries, corner);
-    long count = 0;
+    long count = 0;  // points every ~4 px along the lines that fall in the box
+    auto inside = [&](double px, double py) {
+      return px >= box.x0 - 4 && px < box.x1 + 4 && py >= box.y0 - 4 && py < box.y1 + 4;
+    };
     for (const LineSeries& s : chart.series) {
-      for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i) {
-        const double px = area.toPixelX(s.x[i]), py = area.toPixelY(s.y[i]);
-        if (px >= box.x0 - 4 && px < box.x1 + 4 && py >= box.y0 - 4 && py < box.y1 + 4) ++count;
+      const std::size_t n = std::min(s.x.size(), s.y.size());
+      for (std::size_t i = 0; i < n; ++i) {
+        const double x0 = area.toPixelX(s.x[i]), y0 = area.toPixelY(s.y[i]);
+        count += inside(x0, y0);
+        if (i + 1 == n) continue;
+        const double x1 = area.toPixelX(s.x[i + 1]), y1 = area.toPixelY(s.y[i + 1]);
+        const double length = std::hypot(x1 - x0, y1 - y0);
+        if (!std::isfinite(length)) continue;
+        const int steps = std::min(2000, static_cast<int>(length / 4));
+        for (int k = 1; k < steps; ++k) {
+          const double f = static_cast<double>(k) / steps;
+          count += inside(x0 + f * (x1 - x0), y0 + f * (y1 - y0));
+        }
       }
     }
     for (const ReferenceLine& line : chart.reference_lines) {

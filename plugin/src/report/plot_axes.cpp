@@ -125,8 +125,11 @@ PlotArea drawAxes(Canvas* canvas, const PixelRect& plot_rect, const AxisTicks* x
   canvas->strokeRect({r.x0 - 1, r.y0 - 1, r.x1 + 1, r.y1 + 1}, kAxisColour, 1);
   const int text_height = Canvas::getTextHeight(kLabelScale);
   if (!text.title.empty()) {
-    const int scale = titleScale(text.title, canvas->getWidth() - 2 * kPad);
-    canvas->drawText((r.x0 + r.x1) / 2, r.y0 - kPad - 2, text.title, kBlack, scale, HAlign::kCenter, VAlign::kBottom);
+    // Centred over the plot, in the room that leaves on the narrower side.
+    const int centre = (r.x0 + r.x1) / 2;
+    const int room = 2 * std::min(centre, canvas->getWidth() - centre) - 2 * kPad;
+    canvas->drawText(centre, r.y0 - kPad - 2, text.title, kBlack, titleScale(text.title, room), HAlign::kCenter,
+                     VAlign::kBottom);
   }
   if (!text.x_title.empty()) {
     canvas->drawText((r.x0 + r.x1) / 2, r.y1 + 6 + kPad / 2 + text_height + kPad, text.x_title, kBlack, kLabelScale,

@@ -22,6 +22,9 @@ struct FieldMapPanel {
   fem::TriMesh surface_m;   ///< vertices in G [m]
   Eigen::VectorXd values;   ///< one per vertex, in the field's SI unit (Pa)
   ViewDirection view = ViewDirection::kSuperior;
+  /// The screen box (columns min, max of (u, v) [m], mesh_renderer.h) to fit into the panel;
+  /// all zero: the surface's own bounds. A cartilage layer is framed by its disk's box.
+  Eigen::Matrix2d fit_bounds_uv = Eigen::Matrix2d::Zero();
 };
 
 struct FieldMapFigure {
@@ -50,7 +53,8 @@ FieldMapLayout calcFieldMapLayout(int num_panels, int columns, int width, int he
 ColourRange calcFieldRange(const FieldMapFigure& figure);
 
 /// Renders the figure (white background, title, panels with captions, colour bar with nice
-/// ticks in display units, the maximum under it, the footer).
+/// ticks in display units, the maximum under it, the footer). Text that does not fit at the
+/// usual size is drawn at half of it.
 Canvas renderFieldMapFigure(const FieldMapFigure& figure, int width = 900, int height = 600);
 
 }  // namespace jawsim::plugin::report
