@@ -21,6 +21,7 @@
 #include "jawsim/plugin/fem_problem/problem_runner.h"
 #include "jawsim/plugin/fem_problem/problem_xml_reader.h"
 #include "jawsim/plugin/output/progress_reporter.h"
+#include "jawsim/plugin/report/report_builder.h"
 #include "jawsim/plugin/run/scenario_run.h"
 #include "jawsim/plugin/scenario/scenario_reader.h"
 #include "jawsim/plugin/model/model_loader.h"
@@ -119,6 +120,21 @@ const char* kMakeModelUsage =
     "  --disk-anterior-band-mm T    ... at the anterior band\n"
     "  --cartilage-thickness-mm H   both elastic-foundation cartilage layers\n"
     "  --disk-max-edge-mm L         TetGen volume bound for the disks (default: none; -q2 -Y)\n";
+
+const char* kReportUsage =
+    "usage: jawsim report RUN_OR_SWEEP_DIR... [--out REPORT_DIR]\n"
+    "\n"
+    "Writes REPORT_DIR/report.md with PNG pictures beside it from run folders ('jawsim run')\n"
+    "and sweep folders ('jawsim sweep'): jawsim's figures beside those of Sagl et al. (2019)\n"
+    "(gaps, disk stresses, contact pressure, mesh quality, wall time), then per run the key\n"
+    "figures, the inter-incisal gap, the incisor and condyle paths, the largest muscle forces,\n"
+    "the disks' stress maps and the cartilage pressure maps at the last frame, and per sweep\n"
+    "the variants' table and each figure against the variants. No ParaView needed.\n"
+    "\n"
+    "  --out REPORT_DIR   the report folder, created if absent (default: report)\n"
+    "\n"
+    "A folder that is neither a run nor a sweep is an input error (exit code 2), and nothing\n"
+    "is written.\n";
 
 /// The data set folder compiled in (the build's JAWSIM_SHARED_DIR), empty when none was given.
 std::string defaultFemJawDataDir() {
@@ -320,6 +336,23 @@ int runRun(const std::vector<std::string>& args, std::ostream& out, Terminal ter
   return result.completed ? kExitOk : kExitRuntimeFailure;
 }
 
+int runReport(const std::vector<std::string>& args, std::ostream& out) {
+  const ParsedArgs parsed = parseArgs(args, "report", {"--out"}, {});
+  if (parsed.help) {
+    out << kReportUsage;
+    return kExitOk;
+  }
+  if (parsed.positional.empty()) throw UsageError("give at least one run or sweep folder", "report");
+  report::ReportOptions options;
+  options.inputs.assign(parsed.positional.begin(), parsed.positional.end());
+  options.out_dir = parsed.option("--out").value_or("report");
+  const report::ReportResult result = report::writeReport(options);
+  out << "wrote " << result.report_file.string() << " with " << result.pictures.size() << " pictures ("
+      << result.num_runs << " run" << (result.num_runs == 1 ? "" : "s") << ", " << result.num_sweeps << " sweep"
+      << (result.num_sweeps == 1 ? "" : "s") << ")\n";
+  return kExitOk;
+}
+
 int runValidate(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
   const ParsedArgs parsed = parseArgs(args, "validate", {}, {"--strict"});
   if (parsed.help) {
@@ -446,6 +479,8 @@ std::string usageText() {
          "                                          run a standalone FE problem (jawsim or FEBio)\n"
          "  run SCENARIO.xml [--out DIR] [--model MODEL.urdf]\n"
          "                                          run a forward-dynamics jaw experiment\n"
+         "  report RUN_OR_SWEEP_DIR... [--out REPORT_DIR]\n"
+         "                                          write report.md with pictures of runs and sweeps\n"
          "  mesh SURFACE -o OUT [--max-volume V] [--min-ratio Q] [--scale S]\n"
          "                                          tet-mesh a closed surface with tetgen\n"
          "  validate MODEL.urdf [--strict]          check a jaw model and print its summary\n"
@@ -478,6 +513,7 @@ int runCli(const std::vector<std::string>& args, std::ostream& out, std::ostream
     if (command == "fem") return runFem(rest, out);
     if (command == "run") return runRun(rest, out, terminal);
     if (command == "validate") return runValidate(rest, out, err);
+    if (command == "report") return runReport(rest, out);
     if (command == "convert") return runConvert(rest, out);
     if (command == "make-model") return runMakeModel(rest, out);
     err << prefix << "unknown command '" << command << "'. Run 'jawsim --help' for the commands.\n";

@@ -1,7 +1,7 @@
 #pragma once
 /// @file
 /// The `jawsim` command line (docs/cli.md): subcommands `run`, `validate`, `convert`, `mesh`,
-/// `fem`, `version`, `help`.
+/// `fem`, `report`, `version`, `help`.
 /// Lives in the library so that tests can run it in-process; plugin/cli/main.cpp only calls
 /// runCli. Exit codes: 0 success, 1 runtime failure (a run that did not converge, an I/O
 /// failure; for `validate`, an invalid model), 2 input or usage error. Errors go to `err` as
