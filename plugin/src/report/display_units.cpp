@@ -24,6 +24,9 @@ DisplayUnit getDisplayUnit(const std::string& name) {
   if (endsWith(lower, "_pa")) return {1e-3, "kPa"};
   if (endsWith(lower, "_n")) return {1, "N"};
   if (endsWith(lower, "_s")) return {1, "s"};
+  // A dotted path whose last part names no unit (max_tmj_reaction_n.left): the part before.
+  const std::size_t dot = name.find_last_of('.');
+  if (dot != std::string::npos) return getDisplayUnit(name.substr(0, dot));
   return {1, ""};
 }
 

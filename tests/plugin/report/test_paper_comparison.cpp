@@ -109,7 +109,9 @@ TEST(DisplayUnits, ByTheNamesSuffix) {
   EXPECT_EQ(getDisplayUnit("max_interincisal_gap_m").unit, "mm");
   EXPECT_EQ(getDisplayUnit("disks.left.peak_von_mises_pa").unit, "kPa");
   EXPECT_DOUBLE_EQ(getDisplayUnit("disks.left.peak_von_mises_pa").per_si, 1e-3);
-  EXPECT_EQ(getDisplayUnit("max_tmj_reaction_n.left").unit, "");  // the unit is not the last part
+  EXPECT_EQ(getDisplayUnit("max_tmj_reaction_n.left").unit, "N");  // the parent names the unit
+  EXPECT_EQ(getDisplayUnit("final_condyle_displacement_m.left").unit, "mm");
+  EXPECT_EQ(getDisplayUnit("disks.left.tets").unit, "");
   EXPECT_EQ(getDisplayUnit("max_bite_force_n").unit, "N");
   EXPECT_EQ(getDisplayUnit("wall_time_s").unit, "s");
   EXPECT_EQ(getDisplayUnit("area_m2").unit, "mm^2");

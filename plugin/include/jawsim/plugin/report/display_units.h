@@ -14,7 +14,8 @@ struct DisplayUnit {
 
 /// The display unit of a quantity named `name` (a summary key or dotted path, a .sto label),
 /// by its suffix, case-insensitive: _m → mm (×1e3), _m2 → mm² (×1e6, shown "mm^2"), _pa → kPa
-/// (×1e-3), _n → N, _s → s, _m_per_s → mm/s (×1e3); anything else as it is, without a unit.
+/// (×1e-3), _n → N, _s → s, _m_per_s → mm/s (×1e3); a dotted path whose last part has none
+/// takes its parent's ("max_tmj_reaction_n.left" → N); anything else as it is, without a unit.
 DisplayUnit getDisplayUnit(const std::string& name);
 
 /// `value` to 4 significant digits ("36.67", "0.0123", "1.25e+05"); "n/a" for NaN or ±∞.
