@@ -20,9 +20,15 @@ struct TaskFigure {
 /// Adds one row per run of `task` (or a "not run" row) with `value` of its metrics.
 void addTaskRows(std::vector<PaperRow>* rows, const std::vector<LabelledMetrics>& runs, const std::string& figure,
                  const TaskFigure& task, bool needs_disks, const std::function<double(const RunMetrics&)>& value) {
+  // A disk figure leaves out the task's rigid-TMJ runs when another run of it has disks.
+  bool task_has_disks = false;
+  for (const LabelledMetrics& run : runs) {
+    task_has_disks = task_has_disks || (run.metrics.task == task.task && !run.metrics.disks.empty());
+  }
   bool any = false;
   for (const LabelledMetrics& run : runs) {
     if (run.metrics.task != task.task) continue;
+    if (needs_disks && task_has_disks && run.metrics.disks.empty()) continue;
     any = true;
     PaperRow row{figure, task.task, run.label, task.paper_text, task.paper, kNaN, ""};
     if (needs_disks && run.metrics.disks.empty()) {

@@ -54,8 +54,11 @@ TEST(PaperComparison, RowsPerRunOfEachTask) {
   rigid.final_gap_m = 0.0366;
   rigid.wall_per_simulated_s = 0.9;
   rigid.peak_contact_pressure_pa = NAN;
+  RunMetrics rigid_clench = rigid;
+  rigid_clench.task = "clench";
   const std::vector<LabelledMetrics> runs = {{"rigid", rigid}, {"disks", makeDiskRun("open", 3e5)},
-                                             {"disks_again", makeDiskRun("protrude", 6e5)}};
+                                             {"disks_again", makeDiskRun("protrude", 6e5)},
+                                             {"rigid_clench", rigid_clench}};
   const std::vector<PaperRow> rows = comparePaperFigures(runs);
 
   const PaperRow* gap = findRow(rows, "max opening gap [mm]", "open", "rigid");
@@ -68,9 +71,13 @@ TEST(PaperComparison, RowsPerRunOfEachTask) {
   EXPECT_EQ(rest->jawsim_text, "not run");
   EXPECT_TRUE(std::isnan(rest->getRatio()));
 
-  const PaperRow* rigid_vm = findRow(rows, "peak disk von Mises [kPa]", "open", "rigid");
+  // The opening has a disk run: its rigid run is left out of the disk figures; the clenching
+  // has only a rigid run, named as such.
+  EXPECT_EQ(findRow(rows, "peak disk von Mises [kPa]", "open", "rigid"), nullptr);
+  const PaperRow* rigid_vm = findRow(rows, "peak disk von Mises [kPa]", "clench", "rigid_clench");
   ASSERT_NE(rigid_vm, nullptr);
   EXPECT_EQ(rigid_vm->jawsim_text, "rigid TMJ (no disks)");
+  EXPECT_EQ(findRow(rows, "peak disk von Mises [kPa]", "clench", ""), nullptr);
   const PaperRow* vm = findRow(rows, "peak disk von Mises [kPa]", "open", "disks");
   ASSERT_NE(vm, nullptr);
   EXPECT_DOUBLE_EQ(vm->jawsim, 300);  // the larger disk's, in kPa
@@ -78,7 +85,7 @@ TEST(PaperComparison, RowsPerRunOfEachTask) {
   const PaperRow* protrusion = findRow(rows, "peak disk von Mises [kPa]", "protrude", "disks_again");
   ASSERT_NE(protrusion, nullptr);
   EXPECT_DOUBLE_EQ(protrusion->getRatio(), 600.0 / 150);
-  EXPECT_EQ(findRow(rows, "peak disk von Mises [kPa]", "clench", "")->jawsim_text, "not run");
+  EXPECT_EQ(findRow(rows, "peak disk max principal [kPa]", "rest", ""), nullptr);  // no such figure
   const PaperRow* ratio = findRow(rows, "peak contact pressure / peak max principal", "open", "disks");
   ASSERT_NE(ratio, nullptr);
   EXPECT_DOUBLE_EQ(ratio->jawsim, 2e6 / 4e5);

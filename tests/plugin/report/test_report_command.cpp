@@ -185,7 +185,7 @@ TEST(ReportCommand, RigidAndDiskRunsGiveLinkedPicturesAndThePaperTable) {
   }
 
   // The paper table: the opening's gap of both runs (as their summaries give it), the tasks not
-  // run, the disk run's stresses and mesh quality, the rigid run's missing disks.
+  // run, the disk run's stresses and mesh quality (the rigid run is left out of those).
   const std::string markdown = test::readText(out / "report.md");
   for (const auto& [run, folder] : {std::pair{"rigid_open", rigid}, std::pair{"disk_open", disks}}) {
     const auto summary = jawsim::plugin::output::readJsonFile(folder / "summary.json");
@@ -200,7 +200,7 @@ TEST(ReportCommand, RigidAndDiskRunsGiveLinkedPicturesAndThePaperTable) {
   }
   test::expectContains(markdown, {"| rest gap [mm] | rest |  | 5 | not run |",
                                   "| peak disk von Mises [kPa] | protrude |  | ~150 | not run |",
-                                  "| peak disk von Mises [kPa] | open | `rigid_open` (0.05 s) | ~250 | rigid TMJ (no disks) |",
+                                  "| peak disk von Mises [kPa] | clench |  | ~500 | not run |",
                                   "| mean radius-edge ratio, left disk | open | `disk_open`",
                                   "| mean max dihedral angle, right disk [deg] | open | `disk_open`",
                                   "| wall time per simulated second [s] | open | `disk_open`",
@@ -211,6 +211,7 @@ TEST(ReportCommand, RigidAndDiskRunsGiveLinkedPicturesAndThePaperTable) {
   EXPECT_NE(markdown.find("| peak disk von Mises [kPa] | open | `disk_open` (0.03 s) | ~250 | " + format4(peak_kpa) + " |"),
             std::string::npos)
       << markdown;
+  EXPECT_EQ(markdown.find("| peak disk von Mises [kPa] | open | `rigid_open`"), std::string::npos);
 }
 
 TEST(ReportCommand, ASweepGivesItsFigurePicturesAndTableRows) {

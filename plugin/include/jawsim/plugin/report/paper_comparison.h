@@ -35,7 +35,8 @@ struct PaperRow {
 };
 
 /// The rows for `runs`: per figure one row per run of its task (a task without a run shows one
-/// "not run" row); the mesh-quality rows for the first run with disks of every model, and the
+/// "not run" row; a disk figure shows a task's rigid-TMJ runs, as "rigid TMJ (no disks)", only
+/// when none of its runs has disks); the mesh-quality rows for the first run with disks of every model, and the
 /// wall time of every run.
 std::vector<PaperRow> comparePaperFigures(const std::vector<LabelledMetrics>& runs);
 
