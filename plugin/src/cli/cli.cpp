@@ -347,7 +347,8 @@ int runReport(const std::vector<std::string>& args, std::ostream& out) {
   options.inputs.assign(parsed.positional.begin(), parsed.positional.end());
   options.out_dir = parsed.option("--out").value_or("report");
   const report::ReportResult result = report::writeReport(options);
-  out << "wrote " << result.report_file.string() << " with " << result.pictures.size() << " pictures ("
+  out << "wrote " << result.report_file.string() << " with " << result.pictures.size() << " picture"
+      << (result.pictures.size() == 1 ? "" : "s") << " ("
       << result.num_runs << " run" << (result.num_runs == 1 ? "" : "s") << ", " << result.num_sweeps << " sweep"
       << (result.num_sweeps == 1 ? "" : "s") << ")\n";
   return kExitOk;
