@@ -1,32 +1,30 @@
 <?xml version="1.0"?>
-<!-- Mesh convergence of the FEM disks: both disks remeshed by TetGen with target edge lengths
-     of 0.5, 0.45, 0.4, 0.35 and 0.3 mm (the <disk> attribute max_edge_length, a length in the
-     model's length_unit, mm here and in the anatomical model; it bounds the tet volume by a
-     regular tet's, docs/model-format.md), compared with the finest mesh. Without the attribute
-     the default jaw's disks are meshed from their surfaces alone (about 7.7k tets each). The
-     models keep the disk surfaces as they are (preserve_surface="true"; the default jaw's have
-     a mean edge of 0.58 mm), so the refinement is of the interior.
-     Cost (measured on the 2-core development machine): at 0.5 mm each disk of the default jaw
-     has about 38k tets, and its 0.05 s disk settle and first 5 ms took 46 s; the tet count
-     grows about as 1/edge^3 (0.3 mm: about 4.6 times as many), the cost faster.
+<!-- Mesh convergence of the FEM disks (Sagl et al. 2019 remeshed the left disk from about 7.5k to
+     20k tets and found the stress maps within 2.7 % of each other, on average, above 8000
+     elements). Both disks of the default jaw are remeshed by TetGen with the <disk> attribute
+     max_edge_length (mm, the model's length_unit; it bounds the tet volume by a regular tet's of
+     that edge, docs/model-format.md) at 1.0, 0.9, 0.8, 0.7 and 0.65 mm: measured on the default
+     jaw's left disk 8.5k, 10.3k, 12.7k, 16.8k and 20.2k tets (the surface alone gives 6.2k).
+     The paper's "edge lengths" of 0.5 to 0.3 mm name other meshes: here 0.5 mm gives about 38k
+     tets per disk. The disk surfaces are kept (preserve_surface="true"), so every mesh shares
+     the surface nodes, and the figures *_map_difference compare each disk's nodal stress there
+     with the finest mesh's at the last frame (Σ|σ − σ_ref| / Σ|σ_ref|, the paper's measure).
 
      The first 0.2 s of the maximum opening: the default jaw's disks run that far without a step
-     cut (models/README.md), so every mesh is compared over the same motion. Remove <time> for
-     the whole opening, e.g. on the anatomical model:
-     `jawsim sweep sweeps/mesh_convergence.xml --model build/models/fem_jaw/fem_jaw.urdf`.
-     summary.json holds each disk's peak stresses over the samples and elements (no
-     percentiles), so those are the stress figures. -->
+     cut (models/README.md). For the anatomical model, whose left disk the surface alone meshes
+     into 8.4k tets (1.4 mm: 10.8k, 1.3 mm: 14.5k, 1.2 mm: 18.4k), give
+     `--model build/models/fem_jaw/fem_jaw.urdf` and other values. -->
 <sweep version="1" name="mesh_convergence">
-  <description>Disk mesh convergence: target edge length 0.5 to 0.3 mm, the first 0.2 s of the opening</description>
+  <description>Disk mesh convergence: 8.5k to 20k tets per disk, the first 0.2 s of the opening</description>
   <scenario file="../scenarios/open.xml"/>
   <model file="../models/parametric_jaw/parametric_jaw.urdf"/>
   <time duration_s="0.2"/>
 
-  <parameter name="max_edge_mm" values="0.5 0.45 0.4 0.35 0.3">
+  <parameter name="max_edge_mm" values="1.0 0.9 0.8 0.7 0.65">
     <set path="robot/jawsim/disk[@name='disk_left']" attribute="max_edge_length"/>
     <set path="robot/jawsim/disk[@name='disk_right']" attribute="max_edge_length"/>
   </parameter>
-  <reference variant="max_edge_mm_0.3"/>
+  <reference variant="max_edge_mm_0.65"/>
 
   <figure name="disk_left_tets" summary="disks.left.tets"/>
   <figure name="disk_right_tets" summary="disks.right.tets"/>
@@ -34,6 +32,10 @@
   <figure name="disk_right_peak_von_mises_pa" summary="disks.right.peak_von_mises_pa"/>
   <figure name="disk_left_peak_max_principal_pa" summary="disks.left.peak_max_principal_pa"/>
   <figure name="disk_right_peak_max_principal_pa" summary="disks.right.peak_max_principal_pa"/>
+  <figure name="disk_left_von_mises_map_difference" disk="disk_left" field="von_mises_pa"/>
+  <figure name="disk_right_von_mises_map_difference" disk="disk_right" field="von_mises_pa"/>
+  <figure name="disk_left_max_principal_map_difference" disk="disk_left" field="max_principal_pa"/>
+  <figure name="disk_right_max_principal_map_difference" disk="disk_right" field="max_principal_pa"/>
   <figure name="peak_contact_pressure_pa" summary="peak_contact_pressure_pa"/>
   <figure name="max_gap_m" summary="max_interincisal_gap_m"/>
   <figure name="incisor_z_max_abs_diff_m" table="states.sto" column="incisor_z_m" statistic="max_abs_diff_to_reference"/>

@@ -1,9 +1,13 @@
 #include "jawsim/plugin/sweep/sweep_figures.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
+#include "jawsim/fem_disk/io/pvd_io.h"
+#include "jawsim/fem_disk/io/vtu_io.h"
 #include "jawsim/plugin/output/json_reader.h"
 #include "jawsim/plugin/output/sto_reader.h"
 
@@ -76,13 +80,63 @@ FigureValue fromTable(const FigureSpec& figure, const std::filesystem::path& run
   return {value, ""};
 }
 
+/// A disk's nodal field at its last frame, by rest position (points − displacement_m) on a 1 nm
+/// grid [m]; throws std::runtime_error when the series, the frame or the field is missing.
+std::map<std::array<long long, 3>, double> readLastDiskField(const FigureSpec& figure,
+                                                             const std::filesystem::path& run_dir) {
+  const std::filesystem::path pvd = run_dir / (figure.disk + ".pvd");
+  if (!std::filesystem::exists(pvd)) throw std::runtime_error("the run has no " + pvd.filename().string());
+  const std::vector<fem::PvdFrame> frames = fem::readPvd(pvd.string());
+  if (frames.empty()) throw std::runtime_error(pvd.filename().string() + " lists no frame");
+  fem::VtuFields fields;
+  const fem::TetMesh mesh = fem::readVtu((run_dir / frames.back().file).string(), &fields);
+  const fem::FieldData* values = nullptr;
+  const fem::FieldData* displacement = nullptr;
+  for (const fem::FieldData& data : fields.point_data) {
+    if (data.name == figure.field && data.num_components == 1) values = &data;
+    if (data.name == "displacement_m" && data.num_components == 3) displacement = &data;
+  }
+  if (values == nullptr) throw std::runtime_error(frames.back().file + " has no scalar point field '" + figure.field + "'");
+  if (displacement == nullptr) throw std::runtime_error(frames.back().file + " has no displacement_m");
+  std::map<std::array<long long, 3>, double> by_rest_position;
+  for (int n = 0; n < mesh.numNodes(); ++n) {
+    std::array<long long, 3> key{};
+    for (int i = 0; i < 3; ++i) key[i] = std::llround((mesh.nodes(i, n) - displacement->values[3 * n + i]) * 1e9);
+    by_rest_position[key] = values->values[n];
+  }
+  return by_rest_position;
+}
+
+FigureValue fromDiskField(const FigureSpec& figure, const std::filesystem::path& run_dir,
+                          const std::filesystem::path* reference_dir) {
+  if (reference_dir == nullptr) return {std::nullopt, "the reference variant has no results"};
+  const auto field = readLastDiskField(figure, run_dir);
+  const auto reference = readLastDiskField(figure, *reference_dir);
+  double difference = 0, magnitude = 0;
+  for (const auto& [position, value] : field) {
+    const auto match = reference.find(position);
+    if (match == reference.end()) continue;
+    difference += std::abs(value - match->second);
+    magnitude += std::abs(match->second);
+  }
+  if (!(magnitude > 0) || !std::isfinite(difference)) {
+    return {std::nullopt, figure.disk + ": no node shared with the reference mesh carries a finite, non-zero '" +
+                              figure.field + "'"};
+  }
+  return {difference / magnitude, ""};
+}
+
 }  // namespace
 
 FigureValue calcFigure(const FigureSpec& figure, const std::filesystem::path& run_dir,
                        const std::filesystem::path* reference_dir) {
   try {
-    return figure.source_kind == FigureSource::kSummary ? fromSummary(figure, run_dir)
-                                                         : fromTable(figure, run_dir, reference_dir);
+    switch (figure.source_kind) {
+      case FigureSource::kSummary: return fromSummary(figure, run_dir);
+      case FigureSource::kTable: return fromTable(figure, run_dir, reference_dir);
+      case FigureSource::kDiskFieldDifference: return fromDiskField(figure, run_dir, reference_dir);
+    }
+    return {std::nullopt, "unknown figure kind"};
   } catch (const std::exception& error) {  // an unreadable or malformed file
     return {std::nullopt, error.what()};
   }

@@ -143,7 +143,7 @@ TableStatistic parseStatistic(const StrictElement& element) {
 }
 
 FigureSpec readFigure(const StrictElement& element) {
-  element.checkAttributes({"name", "summary", "table", "column", "statistic"});
+  element.checkAttributes({"name", "summary", "table", "column", "statistic", "disk", "field"});
   element.checkChildren({});
   FigureSpec figure;
   figure.source = element.where();
@@ -155,11 +155,25 @@ FigureSpec readFigure(const StrictElement& element) {
   }
   const bool from_summary = element.hasAttribute("summary");
   const bool from_table = element.hasAttribute("table");
-  if (from_summary == from_table) {
-    element.fail(from_summary ? "has both summary and table" : "names neither summary nor table",
-                 "give summary=\"dotted.path\" (a number in summary.json) or table=\"states.sto\" with column "
-                 "and statistic");
+  const bool from_disk = element.hasAttribute("disk");
+  if (int(from_summary) + int(from_table) + int(from_disk) != 1) {
+    element.fail(from_summary || from_table || from_disk ? "names more than one of summary, table and disk"
+                                                         : "names none of summary, table and disk",
+                 "give summary=\"dotted.path\" (a number in summary.json), table=\"states.sto\" with column "
+                 "and statistic, or disk=\"disk_left\" with field (its map's difference to the reference's)");
   }
+  if (from_disk) {
+    for (const char* attribute : {"column", "statistic"}) {
+      if (element.hasAttribute(attribute)) {
+        element.failAttribute(attribute, "is given with disk", "remove it: a disk figure takes disk and field");
+      }
+    }
+    figure.source_kind = FigureSource::kDiskFieldDifference;
+    figure.disk = getNonEmptyString(element, "disk");
+    figure.field = getNonEmptyString(element, "field");
+    return figure;
+  }
+  if (element.hasAttribute("field")) element.failAttribute("field", "is given without disk", "add disk=\"disk_left\" or remove field");
   if (from_summary) {
     for (const char* attribute : {"column", "statistic"}) {
       if (element.hasAttribute(attribute)) {
@@ -278,9 +292,11 @@ Sweep parseSweep(const std::string& text, const std::string& display_name, const
   for (const FigureSpec& figure : sweep.figures) {
     if (needsReference(figure) && !sweep.reference) {
       throw InputError(figure.source,
-                       "the statistic " + std::string(figure.statistic == TableStatistic::kFinalDiffToReference
-                                                          ? "final_diff_to_reference"
-                                                          : "max_abs_diff_to_reference") +
+                       std::string(figure.source_kind == FigureSource::kDiskFieldDifference
+                                       ? "a disk figure"
+                                       : figure.statistic == TableStatistic::kFinalDiffToReference
+                                             ? "the statistic final_diff_to_reference"
+                                             : "the statistic max_abs_diff_to_reference") +
                            " compares with the reference variant, but the sweep has no <reference>",
                        "add <reference variant=\"NAME\"/> naming the variant to compare with");
     }

@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "jawsim/fem_disk/io/pvd_io.h"
+#include "jawsim/fem_disk/io/vtu_io.h"
 #include "jawsim/plugin/output/json_writer.h"
 #include "jawsim/plugin/output/sto_writer.h"
 #include "jawsim/plugin/sweep/sweep_figures.h"
@@ -115,6 +117,72 @@ TEST(SweepFigures, WhatIsNotThereIsAnEmptyValueWithItsReason) {
   EXPECT_NE(calcFigure(wrong_table, run, nullptr).problem.find("muscles.sto"), std::string::npos);
   EXPECT_NE(calcFigure(summaryFigure("x"), test::scratchFolder() / "nowhere", nullptr).problem.find("summary.json"),
             std::string::npos);
+}
+
+}  // namespace
+
+namespace {
+
+/// A run folder whose disk_left.pvd lists two frames; the last has the nodes at rest + u with the
+/// point field von_mises_pa. Nodes 0–3 are a tet shared by every such folder; `extra` adds a node
+/// (a refined interior) at (0.25, 0.25, 0.25) mm, sharing no rest position.
+fs::path writeDiskRun(const std::string& name, const std::vector<double>& von_mises, bool extra) {
+  const fs::path dir = test::scratchFolder() / name;
+  fs::create_directories(dir / "disk_left_frames");
+  jawsim::fem::TetMesh mesh;
+  const int n = extra ? 5 : 4;
+  mesh.nodes.resize(3, 5);
+  mesh.nodes << 0, 1e-3, 0, 0, 2.5e-4,  //
+      0, 0, 1e-3, 0, 2.5e-4,            //
+      0, 0, 0, 1e-3, 2.5e-4;
+  if (!extra) mesh.nodes.conservativeResize(3, 4);
+  mesh.tets.resize(4, extra ? 4 : 1);
+  if (extra) {
+    mesh.tets.col(0) << 0, 1, 2, 4;
+    mesh.tets.col(1) << 0, 3, 1, 4;
+    mesh.tets.col(2) << 0, 2, 3, 4;
+    mesh.tets.col(3) << 1, 3, 2, 4;
+  } else {
+    mesh.tets.col(0) << 0, 1, 2, 3;
+  }
+  jawsim::fem::VtuFields fields;
+  jawsim::fem::FieldData u{"displacement_m", 3, {}};
+  for (int k = 0; k < n; ++k) {
+    const Eigen::Vector3d shift(1e-5 * k, -2e-5, 3e-6 * k);  // deformed: points = rest + u
+    mesh.nodes.col(k) += shift;
+    for (int i = 0; i < 3; ++i) u.values.push_back(shift[i]);
+  }
+  fields.point_data = {u, {"von_mises_pa", 1, von_mises}};
+  jawsim::fem::writeVtu((dir / "disk_left_frames/disk_left_00001.vtu").string(), mesh, fields);
+  jawsim::fem::writePvd((dir / "disk_left.pvd").string(),
+                        {{0.0, "disk_left_frames/none.vtu"}, {0.2, "disk_left_frames/disk_left_00001.vtu"}});
+  return dir;
+}
+
+FigureSpec diskFigure(const std::string& field) {
+  FigureSpec figure;
+  figure.name = "disk_left_von_mises_map_difference";
+  figure.source_kind = FigureSource::kDiskFieldDifference;
+  figure.disk = "disk_left";
+  figure.field = field;
+  return figure;
+}
+
+TEST(SweepFigures, ADiskMapDiffersFromTheReferencesOverTheSharedNodes) {
+  const fs::path reference = writeDiskRun("disk_reference", {100, 200, 300, 400, 999}, true);
+  const fs::path coarse = writeDiskRun("disk_coarse", {110, 180, 300, 440}, false);
+  ASSERT_TRUE(needsReference(diskFigure("von_mises_pa")));
+  // Over nodes 0–3 (the reference's interior node 4 has no partner): (10 + 20 + 0 + 40) / 1000.
+  const FigureValue value = calcFigure(diskFigure("von_mises_pa"), coarse, &reference);
+  ASSERT_TRUE(value.value.has_value()) << value.problem;
+  EXPECT_NEAR(*value.value, 70.0 / 1000.0, 1e-12);
+  const FigureValue same = calcFigure(diskFigure("von_mises_pa"), reference, &reference);
+  ASSERT_TRUE(same.value.has_value());
+  EXPECT_EQ(*same.value, 0.0);
+  EXPECT_FALSE(calcFigure(diskFigure("von_mises_pa"), coarse, nullptr).value.has_value());
+  const FigureValue missing = calcFigure(diskFigure("max_principal_pa"), coarse, &reference);
+  EXPECT_FALSE(missing.value.has_value());
+  EXPECT_NE(missing.problem.find("max_principal_pa"), std::string::npos) << missing.problem;
 }
 
 }  // namespace

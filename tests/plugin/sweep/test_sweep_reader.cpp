@@ -180,11 +180,11 @@ TEST(SweepReader, TheMaterialStudyExpandsToFifteenRunsOfThePapersValuesOnBothDis
   EXPECT_EQ(columns, (std::set<std::string>{"states.sto:incisor_x_m", "states.sto:incisor_y_m", "states.sto:incisor_z_m"}));
 }
 
-TEST(SweepReader, TheMeshConvergenceStudyExpandsToFiveEdgeLengthsOnBothDisks) {
+TEST(SweepReader, TheMeshConvergenceStudyExpandsToFiveMeshesOnBothDisks) {
   const Sweep sweep = readSweep(kSource / "sweeps/mesh_convergence.xml");
   const std::vector<Variant> variants = expandVariants(sweep);
   ASSERT_EQ(variants.size(), 5u);
-  const std::vector<std::string> edges = {"0.5", "0.45", "0.4", "0.35", "0.3"};
+  const std::vector<std::string> edges = {"1.0", "0.9", "0.8", "0.7", "0.65"};
   for (std::size_t i = 0; i < variants.size(); ++i) {
     EXPECT_EQ(variants[i].name, "max_edge_mm_" + edges[i]);
     ASSERT_EQ(variants[i].overrides.size(), 2u);
@@ -198,13 +198,21 @@ TEST(SweepReader, TheMeshConvergenceStudyExpandsToFiveEdgeLengthsOnBothDisks) {
   // max_edge_length is in the model's length_unit, which is mm.
   EXPECT_NE(test::readText(*sweep.model_file).find("<jawsim version=\"1\" length_unit=\"mm\">"), std::string::npos);
   ASSERT_TRUE(sweep.reference.has_value());
-  EXPECT_EQ(*sweep.reference, "max_edge_mm_0.3");
+  EXPECT_EQ(*sweep.reference, "max_edge_mm_0.65");
   std::set<std::string> paths;
   for (const FigureSpec& figure : sweep.figures) paths.insert(figure.summary_path);
   for (const char* key : {"disks.left.tets", "disks.right.tets", "disks.left.peak_von_mises_pa",
                           "disks.right.peak_von_mises_pa", "wall_time_s"}) {
     EXPECT_EQ(paths.count(key), 1u) << key;
   }
+  int map_differences = 0;
+  for (const FigureSpec& figure : sweep.figures) {
+    if (figure.source_kind != FigureSource::kDiskFieldDifference) continue;
+    ++map_differences;
+    EXPECT_TRUE(figure.disk == "disk_left" || figure.disk == "disk_right") << figure.disk;
+    EXPECT_TRUE(figure.field == "von_mises_pa" || figure.field == "max_principal_pa") << figure.field;
+  }
+  EXPECT_EQ(map_differences, 4);
 }
 
 struct BadSweep {
@@ -238,7 +246,13 @@ TEST(SweepReader, BadSweepFilesAreErrorsNamingTheLineAndTheFix) {
        "none of the sweep's variants"},
       {"no variants", "  <figure name=\"g\" summary=\"max_interincisal_gap_m\"/>\n", "<sweep", "has no variants"},
       {"a figure with both sources", "  <variant name=\"a\"/>\n  <figure name=\"g\" summary=\"x\" table=\"states.sto\"/>\n",
-       "<figure", "has both summary and table"},
+       "<figure", "names more than one of summary, table and disk"},
+      {"a disk figure with a column", "  <variant name=\"a\"/>\n  <reference variant=\"a\"/>\n  <figure name=\"g\" disk=\"disk_left\" field=\"von_mises_pa\" column=\"c\"/>\n",
+       "<figure", "a disk figure takes disk and field"},
+      {"a field without a disk", "  <variant name=\"a\"/>\n  <figure name=\"g\" table=\"states.sto\" column=\"c\" statistic=\"max\" field=\"f\"/>\n",
+       "<figure", "is given without disk"},
+      {"a disk figure without a reference", "  <variant name=\"a\"/>\n  <figure name=\"g\" disk=\"disk_left\" field=\"von_mises_pa\"/>\n",
+       "<figure", "a disk figure compares with the reference variant"},
       {"an unknown statistic", "  <variant name=\"a\"/>\n  <figure name=\"g\" table=\"states.sto\" column=\"c\" statistic=\"mean\"/>\n",
        "<figure", "use one of: final, max, min"},
       {"a table that is no run table", "  <variant name=\"a\"/>\n  <figure name=\"g\" table=\"../x.sto\" column=\"c\" statistic=\"max\"/>\n",

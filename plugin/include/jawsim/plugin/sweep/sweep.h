@@ -45,6 +45,12 @@ struct ExplicitVariant {
 enum class FigureSource {
   kSummary,  ///< a number in the variant's summary.json, found by a dotted path
   kTable,    ///< a statistic of one column of one of the variant's .sto tables
+  /// how a disk's nodal field at the last frame (<disk>.pvd) differs from the reference
+  /// variant's, over the nodes the two meshes share (the same rest position): Σ|f − f_ref| /
+  /// Σ|f_ref|, the mean difference relative to the mean field (Sagl et al. 2019's mesh study:
+  /// 2.7 % above 8000 elements). TetGen keeps a preserved disk surface's vertices, so remeshed
+  /// disks share at least their surface nodes.
+  kDiskFieldDifference,
 };
 
 /// The statistic of a table column x(t) (rows t_0 … t_n of the variant's table). The
@@ -66,14 +72,17 @@ struct FigureSpec {
   std::string table;                ///< kTable: a file of the run folder, e.g. states.sto
   std::string column;               ///< kTable: a column label of that table, e.g. incisor_x_m
   TableStatistic statistic = TableStatistic::kFinal;  ///< kTable only
+  std::string disk;                 ///< kDiskFieldDifference: the disk's name (its <disk>.pvd)
+  std::string field;                ///< kDiskFieldDifference: a point field, e.g. von_mises_pa
   std::string source;               ///< "file:line <figure>"
 };
 
 /// Whether the figure compares with the reference variant.
 inline bool needsReference(const FigureSpec& figure) {
-  return figure.source_kind == FigureSource::kTable &&
-         (figure.statistic == TableStatistic::kFinalDiffToReference ||
-          figure.statistic == TableStatistic::kMaxAbsDiffToReference);
+  return figure.source_kind == FigureSource::kDiskFieldDifference ||
+         (figure.source_kind == FigureSource::kTable &&
+          (figure.statistic == TableStatistic::kFinalDiffToReference ||
+           figure.statistic == TableStatistic::kMaxAbsDiffToReference));
 }
 
 /// A parsed and checked sweep file.
