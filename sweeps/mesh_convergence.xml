@@ -10,15 +10,15 @@
      the surface nodes, and the figures *_map_difference compare each disk's nodal stress there
      with the finest mesh's at the last frame (Σ|σ − σ_ref| / Σ|σ_ref|, the paper's measure).
 
-     The first 0.2 s of the maximum opening: the default jaw's disks run that far without a step
-     cut (models/README.md). For the anatomical model, whose left disk the surface alone meshes
-     into 8.4k tets (1.4 mm: 10.8k, 1.3 mm: 14.5k, 1.2 mm: 18.4k), give
-     `--model build/models/fem_jaw/fem_jaw.urdf` and other values. -->
+     The first 0.08 s of the maximum opening: the default jaw's disks run every mesh that far, but
+     not much further (measured over 0.2 s: the 1.0, 0.8, 0.7 and 0.65 mm meshes failed at
+     0.089-0.191 s, models/README.md). sweeps/mesh_convergence_fem_jaw.xml runs the paper's
+     whole opening on the anatomical model. -->
 <sweep version="1" name="mesh_convergence">
-  <description>Disk mesh convergence: 8.5k to 20k tets per disk, the first 0.2 s of the opening</description>
+  <description>Disk mesh convergence: 8.5k to 20k tets per disk, the first 0.08 s of the opening</description>
   <scenario file="../scenarios/open.xml"/>
   <model file="../models/parametric_jaw/parametric_jaw.urdf"/>
-  <time duration_s="0.2"/>
+  <time duration_s="0.08"/>
 
   <parameter name="max_edge_mm" values="1.0 0.9 0.8 0.7 0.65">
     <set path="robot/jawsim/disk[@name='disk_left']" attribute="max_edge_length"/>

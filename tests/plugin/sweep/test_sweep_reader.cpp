@@ -215,6 +215,20 @@ TEST(SweepReader, TheMeshConvergenceStudyExpandsToFiveMeshesOnBothDisks) {
   EXPECT_EQ(map_differences, 4);
 }
 
+TEST(SweepReader, TheAnatomicalMeshStudyRemeshesBothDisksAndKeepsTheConvertedMesh) {
+  if (!fs::exists(fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw.urdf")) {
+    GTEST_SKIP() << "no converted anatomical model (it is built from ../shared/anatomy, which is absent)";
+  }
+  const Sweep sweep = readSweep(kSource / "sweeps/mesh_convergence_fem_jaw.xml");
+  const std::vector<Variant> variants = expandVariants(sweep);
+  ASSERT_EQ(variants.size(), 5u);
+  EXPECT_EQ(variants.back().name, "surface_only");
+  EXPECT_TRUE(variants.back().overrides.empty()) << "the converted disks as they are";
+  ASSERT_TRUE(sweep.reference.has_value());
+  EXPECT_EQ(*sweep.reference, "max_edge_mm_1.2");
+  EXPECT_FALSE(sweep.duration_s.has_value()) << "the whole opening";
+}
+
 struct BadSweep {
   const char* what;
   std::string body;
