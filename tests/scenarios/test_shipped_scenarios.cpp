@@ -118,6 +118,7 @@ TEST(ShippedScenarios, ClenchHoldsTheJawInOcclusionWithAPositiveBiteForce) {
   const auto gap = column(run.states, "interincisal_gap_m");
   const auto bite = column(run.contact, "bite_force_N");
   ASSERT_FALSE(gap.empty());
+  ASSERT_FALSE(bite.empty());
   for (double g : gap) EXPECT_LT(g, 4e-3) << "clenching must not open the jaw";
   EXPECT_GT(bite.back(), 50.0) << "at half excitation the closers press the teeth together";
   for (size_t k = 1; k < bite.size(); ++k) EXPECT_GE(bite[k], 0.0);
@@ -125,7 +126,9 @@ TEST(ShippedScenarios, ClenchHoldsTheJawInOcclusionWithAPositiveBiteForce) {
   // tmj_*_F, points down and back: −z, +y), and carry a good part of what the closers pull.
   for (const char* side : {"left", "right"}) {
     const std::string tmj = std::string("tmj_") + side + "_F_";
-    const double fy = column(run.contact, tmj + "y_N").back(), fz = column(run.contact, tmj + "z_N").back();
+    const auto y = column(run.contact, tmj + "y_N"), z = column(run.contact, tmj + "z_N");
+    ASSERT_FALSE(y.empty() || z.empty()) << side;
+    const double fy = y.back(), fz = z.back();
     EXPECT_LT(fz, -0.1 * bite.back()) << side;
     EXPECT_GT(fy, 0.0) << side;
     EXPECT_LT(fy, -fz) << side << ": mostly superior";
@@ -156,6 +159,8 @@ TEST(ShippedScenarios, ChewOpensSwingsToTheWorkingSideAndClosesOntoTheTeeth) {
   const auto x = column(run.states, "incisor_x_m");  // the right (working) side is −x
   const auto bite = column(run.contact, "bite_force_N");
   ASSERT_FALSE(gap.empty());
+  ASSERT_EQ(x.size(), gap.size());
+  ASSERT_EQ(bite.size(), gap.size());
   double max_gap = 0, min_dx = 0;
   size_t open_row = 0;
   for (size_t k = 0; k < gap.size(); ++k) {

@@ -1,6 +1,7 @@
 #include "jawsim/plugin/disk/disk_forces.h"
 
 #include <algorithm>
+#include <exception>
 #include <utility>
 
 #if JAWSIM_HAVE_OPENMP
@@ -113,21 +114,19 @@ class DiskForcesImpl : public SimTK::Force::Custom::Implementation {
     evaluation->contact_body_force_G.resize(contacts.size());
     evaluation->ligament_body_force_G.resize(ligaments.size());
     evaluation->node_force_N.resize(disks.size());
+    // The inputs are recorded as this evaluation's only once every contact is computed: an
+    // evaluation that throws (a non-finite trial) leaves none that a later one could match.
+    const bool had_inputs = evaluation->input_pose.size() == contacts.size() &&
+                            evaluation->input_x.size() == disks.size();
+    std::vector<const Eigen::VectorXd*> x(disks.size()), v(disks.size());
     std::vector<bool> same_nodes(disks.size());
-    evaluation->input_x.resize(disks.size());
-    evaluation->input_v.resize(disks.size());
     for (size_t d = 0; d < disks.size(); ++d) {
       evaluation->node_force_N[d].setZero(disks[d].fem->numDofs());
-      const Eigen::VectorXd& x = getPositions(state, static_cast<int>(d));
-      const Eigen::VectorXd& v = getVelocities(state, static_cast<int>(d));
-      same_nodes[d] = evaluation->input_x[d].size() == x.size() && evaluation->input_x[d] == x &&
-                      evaluation->input_v[d] == v;
-      evaluation->input_x[d] = x;
-      evaluation->input_v[d] = v;
+      x[d] = &getPositions(state, static_cast<int>(d));
+      v[d] = &getVelocities(state, static_cast<int>(d));
+      same_nodes[d] = had_inputs && evaluation->input_x[d].size() == x[d]->size() &&
+                      evaluation->input_x[d] == *x[d] && evaluation->input_v[d] == *v[d];
     }
-    const bool had_inputs = evaluation->input_pose.size() == contacts.size();
-    evaluation->input_pose.resize(contacts.size());
-    evaluation->input_twist.resize(contacts.size());
     evaluation->contact_reused.assign(contacts.size(), false);
     // Which contacts need computing; those are independent of each other (each writes its own
     // data), so they run in parallel, and the results do not depend on the thread count.
@@ -137,7 +136,7 @@ class DiskForcesImpl : public SimTK::Force::Custom::Implementation {
     for (size_t c = 0; c < contacts.size(); ++c) {
       poses[c] = getPose(state, contacts[c].body);
       twists[c] = getTwist(state, contacts[c].body);
-      const bool unchanged = had_inputs && same_nodes[contacts[c].disk] &&
+      const bool unchanged = same_nodes[contacts[c].disk] &&
                              poses[c].rotation == evaluation->input_pose[c].rotation &&
                              poses[c].translation == evaluation->input_pose[c].translation &&
                              twists[c].linear == evaluation->input_twist[c].linear &&
@@ -145,32 +144,50 @@ class DiskForcesImpl : public SimTK::Force::Custom::Implementation {
       evaluation->contact_reused[c] = unchanged;
       if (!unchanged) to_compute.push_back(static_cast<int>(c));
     }
+    evaluation->input_pose.clear();
+    evaluation->input_x.clear();
     const int num_to_compute = static_cast<int>(to_compute.size());
+    // An exception must not leave an OpenMP region (it would terminate the program): the first
+    // one is kept and rethrown after the loop, so the stepper can cut the step as it does for a
+    // serial evaluation.
+    std::exception_ptr failure;
 #if JAWSIM_HAVE_OPENMP
     const int threads = std::min(2, omp_get_max_threads());  // two disks: two pairs at a time
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1) if (threads > 1 && num_to_compute > 1)
 #endif
     for (int i = 0; i < num_to_compute; ++i) {
-      const int c = to_compute[i];
-      const DiskContactPair& pair = contacts[c];
-      const DiskBody& disk = disks[pair.disk];
-      const Eigen::VectorXd& x = getPositions(state, pair.disk);
-      const Eigen::VectorXd& v = getVelocities(state, pair.disk);
-      const int num_surface = static_cast<int>(disk.surface_to_node.size());
-      Eigen::VectorXd surface_x(3 * num_surface), surface_v(3 * num_surface);
-      for (int k = 0; k < num_surface; ++k) {
-        surface_x.segment<3>(3 * k) = x.segment<3>(3 * disk.surface_to_node[k]);
-        surface_v.segment<3>(3 * k) = v.segment<3>(3 * disk.surface_to_node[k]);
+      try {
+        const int c = to_compute[i];
+        const DiskContactPair& pair = contacts[c];
+        const DiskBody& disk = disks[pair.disk];
+        const int num_surface = static_cast<int>(disk.surface_to_node.size());
+        Eigen::VectorXd surface_x(3 * num_surface), surface_v(3 * num_surface);
+        for (int k = 0; k < num_surface; ++k) {
+          surface_x.segment<3>(3 * k) = x[pair.disk]->segment<3>(3 * disk.surface_to_node[k]);
+          surface_v.segment<3>(3 * k) = v[pair.disk]->segment<3>(3 * disk.surface_to_node[k]);
+        }
+        fem::calcEfContact(*pair.layer, pair.law, disk.surface, poses[c], surface_x, surface_v, twists[c],
+                           pair.options, &evaluation->contacts[c]);
+      } catch (...) {
+#if JAWSIM_HAVE_OPENMP
+#pragma omp critical(jawsim_disk_contact_failure)
+#endif
+        if (!failure) failure = std::current_exception();
       }
-      fem::calcEfContact(*pair.layer, pair.law, disk.surface, poses[c], surface_x, surface_v, twists[c],
-                         pair.options, &evaluation->contacts[c]);
     }
+    if (failure) std::rethrow_exception(failure);
+    evaluation->input_x.resize(disks.size());
+    evaluation->input_v.resize(disks.size());
+    for (size_t d = 0; d < disks.size(); ++d) {
+      evaluation->input_x[d] = *x[d];
+      evaluation->input_v[d] = *v[d];
+    }
+    evaluation->input_pose = poses;
+    evaluation->input_twist = twists;
     for (size_t c = 0; c < contacts.size(); ++c) {
       const DiskContactPair& pair = contacts[c];
       const DiskBody& disk = disks[pair.disk];
       const fem::EfContactData& data = evaluation->contacts[c];
-      evaluation->input_pose[c] = poses[c];
-      evaluation->input_twist[c] = twists[c];
       Eigen::VectorXd& node_force = evaluation->node_force_N[pair.disk];
       for (size_t k = 0; k < disk.surface_to_node.size(); ++k) {
         if (!data.in_contact[k]) continue;

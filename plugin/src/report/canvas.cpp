@@ -56,8 +56,10 @@ void Canvas::setClip(const PixelRect& clip) {
 void Canvas::resetClip() { clip_ = {0, 0, width_, height_}; }
 
 void Canvas::fillRect(const PixelRect& rect, Rgb colour) {
-  for (int y = rect.y0; y < rect.y1; ++y) {
-    for (int x = rect.x0; x < rect.x1; ++x) setPixel(x, y, colour);
+  const int x0 = std::max(rect.x0, clip_.x0), x1 = std::min(rect.x1, clip_.x1);
+  const int y0 = std::max(rect.y0, clip_.y0), y1 = std::min(rect.y1, clip_.y1);
+  for (int y = y0; y < y1; ++y) {
+    for (int x = x0; x < x1; ++x) setPixel(x, y, colour);
   }
 }
 
@@ -134,6 +136,8 @@ void Canvas::drawPolyline(const std::vector<double>& xs, const std::vector<doubl
 }
 
 void Canvas::fillCircle(double cx, double cy, double radius_px, Rgb colour) {
+  if (!std::isfinite(cx) || !std::isfinite(cy) || !(radius_px >= 0 && radius_px < 1e4)) return;
+  if (std::abs(cx) > 1e6 || std::abs(cy) > 1e6) return;  // far off the canvas, as drawLine
   const int x_lo = static_cast<int>(std::floor(cx - radius_px - 1)), x_hi = static_cast<int>(std::ceil(cx + radius_px + 1));
   const int y_lo = static_cast<int>(std::floor(cy - radius_px - 1)), y_hi = static_cast<int>(std::ceil(cy + radius_px + 1));
   for (int y = y_lo; y < y_hi; ++y) {

@@ -200,7 +200,7 @@ void writeSweepSection(std::ostream& md, const SweepFolder& sweep, const std::ve
     ratio_row << " |";
   }
   for (std::size_t f = 0; f < sweep.figures.size(); ++f) {
-    const double paper = getPaperValueForFigure(sweep.figures[f], task);
+    const double paper = getPaperValueForFigure(getFigureSource(sweep, f), task);
     any_paper = any_paper || std::isfinite(paper);
     paper_row << (std::isfinite(paper) ? " " + formatValue(paper) : "") << " |";
     const double ratio = reference != nullptr && std::isfinite(paper) ? reference->figures[f] * units[f].per_si / paper : NAN;

@@ -86,6 +86,14 @@ SweepFolder readSweepFolder(const fs::path& dir) {
   sweep.reference = reader.requireString(root, "reference", "sweep", true);
   sweep.parameters = reader.requireNames(root, "parameters");
   sweep.figures = reader.requireNames(root, "figures");
+  const JsonValue* summary_paths = root.find("figure_summary_paths");
+  JAWSIM_THROW_UNLESS(summary_paths == nullptr || summary_paths->kind() == JsonValue::Kind::kObject,
+                      file.string() + ": figure_summary_paths", "is not an object", kSweepFix);
+  for (const std::string& figure : sweep.figures) {
+    const JsonValue* path = summary_paths != nullptr ? summary_paths->find(figure) : nullptr;
+    sweep.figure_summary_paths.push_back(path != nullptr && path->kind() == JsonValue::Kind::kString ? path->asString()
+                                                                                                  : "");
+  }
   const JsonValue& variants = reader.require(root, "variants", "sweep");
   JAWSIM_THROW_UNLESS(variants.kind() == JsonValue::Kind::kArray, file.string() + ": variants", "is not an array",
                       kSweepFix);

@@ -34,7 +34,7 @@ BarChart makeSweepFigureChart(const SweepFolder& sweep, std::size_t index) {
     bar.highlighted = variant.name == sweep.reference;
     chart.bars.push_back(bar);
   }
-  const double paper = getPaperValueForFigure(figure, getSweepTask(sweep));
+  const double paper = getPaperValueForFigure(getFigureSource(sweep, index), getSweepTask(sweep));
   if (std::isfinite(paper)) {
     chart.reference_lines.push_back({paper, "paper: " + formatValue(paper) + " " + unit.unit, {110, 110, 110}});
   }

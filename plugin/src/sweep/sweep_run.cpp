@@ -117,7 +117,10 @@ SweepResult runSweep(const Sweep& sweep, const SweepOptions& options) {
   if (options.model_file || sweep.model_file) table.model_file = model_file;
   table.reference = sweep.reference;
   for (const SweepParameter& parameter : sweep.parameters) table.parameter_names.push_back(parameter.name);
-  for (const FigureSpec& figure : sweep.figures) table.figure_names.push_back(figure.name);
+  for (const FigureSpec& figure : sweep.figures) {
+    table.figure_names.push_back(figure.name);
+    table.figure_summary_paths.push_back(figure.source_kind == FigureSource::kSummary ? figure.summary_path : "");
+  }
   for (const Variant& variant : variants) {
     SweepRow row;
     row.name = variant.name;

@@ -36,6 +36,10 @@ JsonValue makeSweepJson(const SweepTable& table) {
   for (const std::string& name : table.parameter_names) parameter_names.push(name);
   JsonValue figure_names = JsonValue::array();
   for (const std::string& name : table.figure_names) figure_names.push(name);
+  JsonValue summary_paths = JsonValue::object();
+  for (std::size_t f = 0; f < table.figure_summary_paths.size() && f < table.figure_names.size(); ++f) {
+    if (!table.figure_summary_paths[f].empty()) summary_paths.set(table.figure_names[f], table.figure_summary_paths[f]);
+  }
   JsonValue variants = JsonValue::array();
   for (const SweepRow& row : table.rows) {
     JsonValue parameters = JsonValue::object();
@@ -63,6 +67,7 @@ JsonValue makeSweepJson(const SweepTable& table) {
       .set("reference", table.reference ? JsonValue(*table.reference) : JsonValue())
       .set("parameters", std::move(parameter_names))
       .set("figures", std::move(figure_names))
+      .set("figure_summary_paths", std::move(summary_paths))
       .set("variants", std::move(variants));
 }
 

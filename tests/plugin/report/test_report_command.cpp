@@ -230,14 +230,15 @@ TEST(ReportCommand, ASweepGivesItsFigurePicturesAndTableRows) {
   "model_file": null,
   "reference": "slope_35",
   "parameters": ["eminence_slope_deg"],
-  "figures": ["max_interincisal_gap_m", "steps"],
+  "figures": ["max_gap_m", "steps"],
+  "figure_summary_paths": {"max_gap_m": "max_interincisal_gap_m"},
   "variants": [
     {"name": "slope_35", "dir": "variants/slope_35", "status": "completed", "reason": null, "wall_time_s": 1.5,
-     "parameters": {"eminence_slope_deg": 35}, "figures": {"max_interincisal_gap_m": )") + figures + R"(, "steps": 40}},
+     "parameters": {"eminence_slope_deg": 35}, "figures": {"max_gap_m": )") + figures + R"(, "steps": 40}},
     {"name": "slope_45", "dir": "variants/slope_45", "status": "completed", "reason": null, "wall_time_s": 1.25,
-     "parameters": {"eminence_slope_deg": 45}, "figures": {"max_interincisal_gap_m": 0.02, "steps": 80}},
+     "parameters": {"eminence_slope_deg": 45}, "figures": {"max_gap_m": 0.02, "steps": 80}},
     {"name": "slope_60", "dir": "variants/slope_60", "status": "failed", "reason": "the model is invalid: the disk does not fit",
-     "wall_time_s": 0.5, "parameters": {"eminence_slope_deg": 60}, "figures": {"max_interincisal_gap_m": null, "steps": null}}
+     "wall_time_s": 0.5, "parameters": {"eminence_slope_deg": 60}, "figures": {"max_gap_m": null, "steps": null}}
   ]
 }
 )");
@@ -247,10 +248,11 @@ TEST(ReportCommand, ASweepGivesItsFigurePicturesAndTableRows) {
   const std::vector<std::string> links = expectLinkedNonBlankPictures(out);
   const std::set<std::string> linked(links.begin(), links.end());
   for (const std::string picture :
-       {"sweep_eminence/figure_max_interincisal_gap_m.png", "sweep_eminence/figure_steps.png",
+       {"sweep_eminence/figure_max_gap_m.png", "sweep_eminence/figure_steps.png",
         "sweep_eminence/gap_variants.png"}) {
     EXPECT_EQ(linked.count(picture), 1u) << picture;
   }
+  // The figure is named max_gap_m; its summary path (figure_summary_paths) gives it the paper's 30 mm.
   // The failed variant is marked in the figure's picture (the failure colour), and its bar is
   // absent: the two completed bars differ by their values (80 steps = 2 × 40).
   const jaw_test::DecodedPng bars = jaw_test::readPng(out / "sweep_eminence/figure_steps.png");
@@ -271,7 +273,7 @@ TEST(ReportCommand, ASweepGivesItsFigurePicturesAndTableRows) {
   EXPECT_NEAR(static_cast<double>(tallest[plain]) / tallest[reference], 2.0, 0.05);
 
   const std::string markdown = test::readText(out / "report.md");
-  test::expectContains(markdown, {"## Sweep `eminence`", "| variant | status | eminence_slope_deg | max_interincisal_gap_m [mm] | steps |",
+  test::expectContains(markdown, {"## Sweep `eminence`", "| variant | status | eminence_slope_deg | max_gap_m [mm] | steps |",
                                   "| `slope_35` (reference) | completed | 35 | " + format4(1e3 * gap) + " | 40 | 1.5 |",
                                   "| `slope_45` | completed | 45 | 20 | 80 | 1.25 |",
                                   "| `slope_60` | **failed** | 60 | n/a | n/a | 0.5 | the model is invalid: the disk does not fit |",

@@ -31,6 +31,7 @@ SweepTable makeTable() {
   table.reference = "c1_9e5__kind_a";
   table.parameter_names = {"c1", "kind"};
   table.figure_names = {"gap_m", "dz_m"};
+  table.figure_summary_paths = {"max_interincisal_gap_m", ""};
   auto row = [](std::string name, bool completed, std::string reason, double wall,
                 std::vector<std::optional<std::string>> parameters, std::vector<std::optional<double>> figures) {
     SweepRow r;
@@ -52,10 +53,13 @@ SweepTable makeTable() {
 TEST(SweepTable, JsonHoldsEveryVariantWithNumbersTextAndNulls) {
   const JsonValue json = jawsim::plugin::output::parseJson(makeSweepJson(makeTable()).dump(), "sweep.json");
   const std::vector<std::string> keys = {"name", "sweep_file", "scenario_file", "model_file", "reference",
-                                         "parameters", "figures", "variants"};
+                                         "parameters", "figures", "figure_summary_paths", "variants"};
   ASSERT_EQ(json.members().size(), keys.size());
   for (std::size_t i = 0; i < keys.size(); ++i) EXPECT_EQ(json.members()[i].first, keys[i]);
   EXPECT_TRUE(json.find("model_file")->isNull());
+  // Only the summary figure has a path; the report matches the paper's values by it.
+  ASSERT_EQ(json.find("figure_summary_paths")->members().size(), 1u);
+  EXPECT_EQ(json.find("figure_summary_paths")->find("gap_m")->asString(), "max_interincisal_gap_m");
   EXPECT_EQ(json.find("reference")->asString(), "c1_9e5__kind_a");
   EXPECT_EQ(json.find("parameters")->items()[1].asString(), "kind");
   const std::vector<JsonValue>& variants = json.find("variants")->items();

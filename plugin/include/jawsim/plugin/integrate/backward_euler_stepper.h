@@ -81,7 +81,8 @@ struct BackwardEulerStats {
   long long factorizations = 0;      ///< CHOLMOD factorisations of the disk blocks
   long long contact_nodes = 0;       ///< penetrating disk nodes, summed over the accepted steps
   int max_contact_nodes = 0;         ///< the most in one accepted step
-  long long contact_pairs_computed = 0;  ///< disk–layer contact evaluations made
+  /// Over the stepper's realizations of its trial state (each a fresh DiskForces evaluation):
+  long long contact_pairs_computed = 0;  ///< disk–layer contacts computed
   long long contact_pairs_kept = 0;      ///< ... kept unchanged from the evaluation before (the
                                          ///< skull's, in the columns over the mandible's mobilities)
   double assembly_s = 0;             ///< wall time: disk material force and tangent

@@ -38,7 +38,8 @@ struct DiskBlockTimes {
   double contact_s = 0;        ///< contacts and ligaments (DiskForces evaluations)
   double factorization_s = 0;  ///< CHOLMOD factorisations and the border (A⁻¹B, S)
   double solve_s = 0;          ///< bordered solves
-  long long contact_pairs_computed = 0;  ///< disk–layer contact evaluations made
+  /// Counted at each evaluateContacts (the stepper calls it once per fresh trial state):
+  long long contact_pairs_computed = 0;  ///< disk–layer contacts computed
   long long contact_pairs_kept = 0;      ///< ... kept from the previous evaluation (inputs unchanged)
 };
 

@@ -38,8 +38,18 @@ struct SweepFolder {
   std::filesystem::path dir;
   std::string name, sweep_file, scenario_file, model_file, reference;
   std::vector<std::string> parameters, figures;
+  /// [figures] the summary.json path of a figure (sweep.json's optional figure_summary_paths),
+  /// "" when unknown; the paper comparison matches figures by it.
+  std::vector<std::string> figure_summary_paths;
   std::vector<SweepVariant> variants;
 };
+
+/// What figure `f` of `sweep` is, for the paper comparison: its summary.json path when sweep.json
+/// gives it (e.g. disks.left.peak_von_mises_pa), otherwise its name.
+inline const std::string& getFigureSource(const SweepFolder& sweep, std::size_t f) {
+  return f < sweep.figure_summary_paths.size() && !sweep.figure_summary_paths[f].empty() ? sweep.figure_summary_paths[f]
+                                                                                          : sweep.figures.at(f);
+}
 
 /// Whether `dir` holds a sweep.json.
 bool looksLikeSweepFolder(const std::filesystem::path& dir);

@@ -44,10 +44,12 @@ void rasterizeTriangle(const Eigen::Vector2d& p0, const Eigen::Vector2d& p1, con
   const Eigen::Vector2d& c = flipped ? p1 : p2;
   const double area = std::abs(area2);
   const bool own_ab = ownsEdge(a, b), own_bc = ownsEdge(b, c), own_ca = ownsEdge(c, a);
-  const int x_lo = std::max(0, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}) - 0.5)));
-  const int x_hi = std::min(width - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}) - 0.5)));
-  const int y_lo = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}) - 0.5)));
-  const int y_hi = std::min(height - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}) - 0.5)));
+  // The bounds are clamped as doubles before the casts (a huge finite corner would overflow int).
+  const auto clampToPixels = [](double value, int last) { return static_cast<int>(std::clamp(value, -1.0, last + 1.0)); };
+  const int x_lo = std::max(0, clampToPixels(std::floor(std::min({a.x(), b.x(), c.x()}) - 0.5), width - 1));
+  const int x_hi = std::min(width - 1, clampToPixels(std::ceil(std::max({a.x(), b.x(), c.x()}) - 0.5), width - 1));
+  const int y_lo = std::max(0, clampToPixels(std::floor(std::min({a.y(), b.y(), c.y()}) - 0.5), height - 1));
+  const int y_hi = std::min(height - 1, clampToPixels(std::ceil(std::max({a.y(), b.y(), c.y()}) - 0.5), height - 1));
   for (int y = y_lo; y <= y_hi; ++y) {
     for (int x = x_lo; x <= x_hi; ++x) {
       const Eigen::Vector2d p(x + 0.5, y + 0.5);

@@ -34,11 +34,15 @@ struct SweepTable {
   std::optional<std::string> reference;          ///< the reference variant's name
   std::vector<std::string> parameter_names;
   std::vector<std::string> figure_names;
+  /// [figures] the summary.json path a figure is read from, "" for a table or disk figure (so a
+  /// report can put the paper's value beside e.g. disks.left.peak_von_mises_pa)
+  std::vector<std::string> figure_summary_paths;
   std::vector<SweepRow> rows;                    ///< in variant order
 };
 
 /// sweep.json: {name, sweep_file, scenario_file, model_file (or null), reference (or null),
-/// parameters: [names], figures: [names], variants: [{name, dir, status ("completed" |
+/// parameters: [names], figures: [names], figure_summary_paths: {figure name: summary path, for
+/// the figures read from summary.json}, variants: [{name, dir, status ("completed" |
 /// "failed"), reason (or null), wall_time_s, parameters: {name: number, or the text when it is
 /// not a number, or null}, figures: {name: number or null}}]}.
 output::JsonValue makeSweepJson(const SweepTable& table);
