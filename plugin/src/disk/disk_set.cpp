@@ -50,7 +50,9 @@ DiskBody makeDiskBody(const model::JawModel& model, int d, bool gravity) {
   body.side = disk.side;
   auto material = std::make_shared<fem::MooneyRivlinMaterial>(
       disk.material.c1_pa, disk.material.c2_pa,
-      fem::VolumetricEnergy(fem::VolumetricLaw::kQuadratic, disk.material.bulk_modulus_pa));
+      fem::VolumetricEnergy(disk.material.logarithmic_bulk_potential ? fem::VolumetricLaw::kLogarithmic
+                                                               : fem::VolumetricLaw::kQuadratic,
+                            disk.material.bulk_modulus_pa));
   fem::FemModelOptions options;
   options.volumetric = disk.material.nodal_volumetric ? fem::VolumetricFormulation::kNodal
                                                       : fem::VolumetricFormulation::kElement;

@@ -139,7 +139,10 @@ ParametricJawReport generateParametricJaw(const fs::path& out_dir, const Paramet
           << sides[s] << ".obj\"";
     if (options.disk_max_edge_mm > 0) disks << " max_edge_length=\"" << num(options.disk_max_edge_mm) << "\"";
     disks << " radius_edge_ratio=\"" << num(options.disk_radius_edge_ratio) << "\" preserve_surface=\"true\"";
-    disks << ">\n      <mooney_rivlin c1_pa=\"900000\" c2_pa=\"900\" bulk_modulus_pa=\"90000000\"/>\n    </disk>\n";
+    // The paper's constants with FEBio's logarithmic bulk potential: the disks' remeshed or
+    // sampled variants ran further before a tet collapsed (models/README.md).
+    disks << ">\n      <mooney_rivlin c1_pa=\"900000\" c2_pa=\"900\" bulk_modulus_pa=\"90000000\" "
+             "bulk_potential=\"logarithmic\"/>\n    </disk>\n";
   }
   const std::string ef = "thickness=\"" + num(t.cartilage_thickness_mm) +
                          "\" youngs_modulus_pa=\"2700000\" poissons_ratio=\"0.49\" damping_n_s_per_m=\"175\"";

@@ -142,7 +142,7 @@ class DiskElementReader {
     disk.rayleigh_stiffness_s = nonNegative(e, "rayleigh_stiffness_s", 0.0);
 
     const ExtensionElement material = e.requiredChild("mooney_rivlin");
-    material.checkAttributes({"c1_pa", "c2_pa", "bulk_modulus_pa", "volumetric"});
+    material.checkAttributes({"c1_pa", "c2_pa", "bulk_modulus_pa", "volumetric", "bulk_potential"});
     material.checkChildren({});
     disk.material.c1_pa = positive(material, "c1_pa");
     disk.material.c2_pa = material.getDouble("c2_pa");
@@ -150,6 +150,9 @@ class DiskElementReader {
     disk.material.bulk_modulus_pa = positive(material, "bulk_modulus_pa");
     disk.material.nodal_volumetric =
         material.has("volumetric") && material.getChoice("volumetric", {"element", "nodal"}) == "nodal";
+    disk.material.logarithmic_bulk_potential =
+        material.has("bulk_potential") &&
+        material.getChoice("bulk_potential", {"quadratic", "logarithmic"}) == "logarithmic";
 
     const bool has_mesh = e.has("mesh");
     const bool has_surface = e.has("surface");

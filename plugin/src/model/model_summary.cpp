@@ -178,7 +178,8 @@ std::string formatModelSummary(const JawModel& model) {
                  formatNumber(d.mass_kg),
                  formatNumber(d.material.c1_pa) + ", " + formatNumber(d.material.c2_pa) + ", " +
                      formatNumber(d.material.bulk_modulus_pa),
-                 d.material.nodal_volumetric ? "nodal" : "element",
+                 std::string(d.material.nodal_volumetric ? "nodal" : "element") +
+                     (d.material.logarithmic_bulk_potential ? ", (ln J)^2" : ", (J-1)^2"),
                  formatNumber(d.rayleigh_mass_per_s) + ", " + formatNumber(d.rayleigh_stiffness_s)});
     }
     table.print(out);

@@ -267,6 +267,16 @@ TEST_F(DiskElements, RestLengthsAndWeightsMatchHandComputations) {
   EXPECT_NEAR(model->disk_ligaments[3].rest_length_m, (4 + 0.5) * 1e-3, 1e-14);
 }
 
+TEST_F(DiskElements, TheBulkPotentialIsQuadraticUnlessLogarithmicIsAsked) {
+  EXPECT_FALSE(loadText(diskModel())->disks[0].material.logarithmic_bulk_potential);
+  const std::string text = test::replaced(diskModel(), "volumetric=\"nodal\"", "bulk_potential=\"logarithmic\"");
+  const auto model = loadText(text);
+  EXPECT_TRUE(model->disks[0].material.logarithmic_bulk_potential);
+  EXPECT_NE(formatModelSummary(*model).find("(ln J)^2"), std::string::npos);
+  const std::string bad = test::replaced(diskModel(), "volumetric=\"nodal\"", "bulk_potential=\"cubic\"");
+  test::expectContains(loadError(bad), {"bulk_potential", "cubic", "quadratic", "logarithmic"});
+}
+
 TEST_F(DiskElements, SummaryListsDisksLayersContactsAndLigaments) {
   const std::string summary = formatModelSummary(*loadText(diskModel()));
   for (const char* part : {"disks: 1", "cartilages: 2", "disk contacts: 2", "disk ligaments: 4", "disk_left", "fossa",

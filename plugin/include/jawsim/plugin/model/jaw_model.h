@@ -174,6 +174,9 @@ struct DiskMaterial {
   double c2_pa = 9e2;
   double bulk_modulus_pa = 9e7;      ///< κ
   bool nodal_volumetric = false;     ///< U(J) on nodal-averaged J (anti-locking) instead of per element
+  /// U(J) = κ/2 (J − 1)² (false; ArtiSynth's QUADRATIC bulk potential, the lineage's) or
+  /// κ/2 (ln J)² (true; FEBio's), whose energy grows without bound as a tet is crushed (J → 0).
+  bool logarithmic_bulk_potential = false;
 };
 
 /// A FEM TMJ disk: a linear-tetrahedron mesh in the world frame G at the model's initial pose.
