@@ -6,7 +6,7 @@
   <description>Maximal clench, default jaw (rigid TMJ)</description>
   <!-- On the project's own default jaw (models/parametric_jaw, runs on a fresh clone) with a
        rigid TMJ. The FEM-disk models: `--model models/parametric_jaw/parametric_jaw.urdf` (its
-       disks do not yet carry a whole task: the opening cuts steps from t = 0.21 s, models/README.md) and, where
+       disks carry the whole rest only: the opening fails at t = 0.28 s, models/README.md) and, where
        ../shared is present, the converted anatomical `--model build/models/fem_jaw/fem_jaw.urdf`
        (clenching does not yet run to its end there: the disks are squeezed out of the joints,
        docs/fem-jaw-conversion.md). -->

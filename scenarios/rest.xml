@@ -6,7 +6,7 @@
   <description>Postural rest, default jaw (rigid TMJ)</description>
   <!-- On the project's own default jaw (models/parametric_jaw, runs on a fresh clone) with a
        rigid TMJ. The FEM-disk models: `--model models/parametric_jaw/parametric_jaw.urdf` (its
-       disks do not yet carry a whole task: the opening cuts steps from t = 0.21 s, models/README.md) and, where
+       disks carry the whole rest, gap 3.6 mm, but not yet the other tasks, models/README.md) and, where
        ../shared is present, the converted anatomical `--model build/models/fem_jaw/fem_jaw.urdf`
        (the whole rest runs there at 1 ms, gap 3.5 mm). -->
   <model file="../models/parametric_jaw/parametric_jaw_rigid.urdf"/>

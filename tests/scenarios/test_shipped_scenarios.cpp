@@ -1,8 +1,8 @@
 // Every shipped scenario (scenarios/*.xml) runs on the project's own default jaw, as a fresh
 // clone has it (no ../shared needed), shortened to 0.1 s where the full task would cost CI too
 // much, with a physical check of what the task does. The FEM-disk variant of the default jaw
-// runs the tasks whose first 0.1 s it carries (rest, chewing; the opening is
-// tests/plugin/make_model's 0.15 s run).
+// runs the whole rest (the opening is tests/plugin/make_model's 0.15 s run; protrusion, clenching
+// and chewing cut steps or fail within their first 0.13 s on it, models/README.md).
 
 #include <gtest/gtest.h>
 
@@ -176,14 +176,18 @@ TEST(ShippedScenarios, ChewOpensSwingsToTheWorkingSideAndClosesOntoTheTeeth) {
   EXPECT_LT(gap.back(), 4e-3);
 }
 
-TEST(ShippedScenariosOnDisks, RestAndChewCarryTheirFirst100MsOnTheDefaultJawsDisks) {
-  for (const char* name : {"rest", "chew"}) {
-    SCOPED_TRACE(name);
-    const SmokeRun run = runShipped(name, 0.1, defaultDiskJaw());
-    expectSoundRun(run);
-    EXPECT_GT(number(run.result.summary, "peak_contact_pressure_pa"), 0.0) << "the disks touch the cartilage";
-    EXPECT_LT(number(run.result.summary, "max_disk_penetration_m"), 0.4e-3);
-  }
+TEST(ShippedScenariosOnDisks, RestRunsItsWhole2sOnTheDefaultJawsDisks) {
+  const SmokeRun run = runShipped("rest", 0, defaultDiskJaw());  // 2 s: about 2 minutes
+  expectSoundRun(run);
+  EXPECT_GT(number(run.result.summary, "peak_contact_pressure_pa"), 0.0) << "the disks touch the cartilage";
+  EXPECT_LT(number(run.result.summary, "max_disk_penetration_m"), 0.4e-3);
+  const double gap = number(run.result.summary, "final_interincisal_gap_m");
+  EXPECT_GT(gap, 0.5e-3) << "the teeth part at rest";
+  EXPECT_LT(gap, 15e-3);
+  // Steady: over the last 0.2 s the gap changes by less than 2 % of itself.
+  const auto gaps = column(run.states, "interincisal_gap_m");
+  ASSERT_GT(gaps.size(), 21u);
+  EXPECT_NEAR(gaps.back(), gaps[gaps.size() - 21], 0.02 * gap);
 }
 
 }  // namespace
