@@ -139,8 +139,8 @@ ParametricJawReport generateParametricJaw(const fs::path& out_dir, const Paramet
           << sides[s] << ".obj\"";
     if (options.disk_max_edge_mm > 0) disks << " max_edge_length=\"" << num(options.disk_max_edge_mm) << "\"";
     disks << " radius_edge_ratio=\"" << num(options.disk_radius_edge_ratio) << "\" preserve_surface=\"true\"";
-    // The paper's constants with FEBio's logarithmic bulk potential: the disks' remeshed or
-    // sampled variants ran further before a tet collapsed (models/README.md).
+    // The paper's constants with FEBio's logarithmic bulk potential: with it the opening ran to
+    // 0.28 s instead of 0.213 s and the whole rest runs (models/README.md).
     disks << ">\n      <mooney_rivlin c1_pa=\"900000\" c2_pa=\"900\" bulk_modulus_pa=\"90000000\" "
              "bulk_potential=\"logarithmic\"/>\n    </disk>\n";
   }
