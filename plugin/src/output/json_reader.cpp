@@ -1,8 +1,7 @@
 #include "jawsim/plugin/output/json_reader.h"
 
-#include <cerrno>
-#include <cmath>
-#include <cstdlib>
+#include <charconv>
+#include <system_error>
 #include <fstream>
 #include <sstream>
 
@@ -127,10 +126,12 @@ class Parser {
       if (pos_ < text_.size() && (text_[pos_] == '+' || text_[pos_] == '-')) ++pos_;
       if (digits() == 0) fail("malformed number: digits must follow the exponent");
     }
-    const std::string token = text_.substr(start, pos_ - start);
-    errno = 0;
-    const double value = std::strtod(token.c_str(), nullptr);
-    if (errno == ERANGE && std::isinf(value)) {
+    // std::from_chars is independent of the C locale (strtod would read "1.5" as 1 under a
+    // locale whose decimal separator is a comma).
+    double value = 0;
+    const std::from_chars_result result = std::from_chars(text_.data() + start, text_.data() + pos_, value);
+    if (result.ec != std::errc() || result.ptr != text_.data() + pos_) {
+      const std::string token = text_.substr(start, pos_ - start);
       pos_ = start;
       fail("number " + token + " is out of the range of a double");
     }

@@ -98,49 +98,61 @@ void runProcessPool(const std::vector<ProcessJob>& jobs, int max_parallel,
   const auto state = [&]() {
     return PoolState{static_cast<int>(running.size()), static_cast<int>(jobs.size() - next)};
   };
-  while (next < jobs.size() || !running.empty()) {
-    while (next < jobs.size() && static_cast<int>(running.size()) < max_parallel) {
-      const int job = static_cast<int>(next++);
-      std::string error;
-      const pid_t pid = startJob(jobs[job], &error);
-      if (pid < 0) {
+  // An exception from on_end (or from the pool itself) must not leave children running: they
+  // are stopped with SIGTERM and reaped before it propagates.
+  try {
+    while (next < jobs.size() || !running.empty()) {
+      while (next < jobs.size() && static_cast<int>(running.size()) < max_parallel) {
+        const int job = static_cast<int>(next++);
+        std::string error;
+        const pid_t pid = startJob(jobs[job], &error);
+        if (pid < 0) {
+          ProcessOutcome outcome;
+          outcome.job = job;
+          outcome.start_error = error;
+          on_end(outcome, state());
+          continue;
+        }
+        running.push_back(Running{job, pid, Clock::now()});
+      }
+      // Poll our own children (waitpid(-1) would reap the caller's other children too).
+      bool any_ended = false;
+      for (std::size_t i = 0; i < running.size();) {
+        int status = 0;
+        const pid_t result = ::waitpid(running[i].pid, &status, WNOHANG);
+        if (result == 0 || (result < 0 && errno == EINTR)) {
+          ++i;
+          continue;
+        }
         ProcessOutcome outcome;
-        outcome.job = job;
-        outcome.start_error = error;
+        outcome.job = running[i].job;
+        outcome.started = true;
+        outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - running[i].start).count();
+        if (result < 0) {
+          outcome.start_error = std::string("waitpid failed: ") + std::strerror(errno);
+        } else if (WIFEXITED(status)) {
+          outcome.exited = true;
+          outcome.exit_code = WEXITSTATUS(status);
+        } else if (WIFSIGNALED(status)) {
+          outcome.signal = WTERMSIG(status);
+        } else {
+          ++i;  // stopped or continued: still running
+          continue;
+        }
+        running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
+        any_ended = true;
         on_end(outcome, state());
-        continue;
       }
-      running.push_back(Running{job, pid, Clock::now()});
+      if (!any_ended && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
     }
-    // Poll our own children (waitpid(-1) would reap the caller's other children too).
-    bool any_ended = false;
-    for (std::size_t i = 0; i < running.size();) {
+  } catch (...) {
+    for (const Running& job : running) ::kill(job.pid, SIGTERM);
+    for (const Running& job : running) {
       int status = 0;
-      const pid_t result = ::waitpid(running[i].pid, &status, WNOHANG);
-      if (result == 0 || (result < 0 && errno == EINTR)) {
-        ++i;
-        continue;
+      while (::waitpid(job.pid, &status, 0) < 0 && errno == EINTR) {
       }
-      ProcessOutcome outcome;
-      outcome.job = running[i].job;
-      outcome.started = true;
-      outcome.wall_time_s = std::chrono::duration<double>(Clock::now() - running[i].start).count();
-      if (result < 0) {
-        outcome.start_error = std::string("waitpid failed: ") + std::strerror(errno);
-      } else if (WIFEXITED(status)) {
-        outcome.exited = true;
-        outcome.exit_code = WEXITSTATUS(status);
-      } else if (WIFSIGNALED(status)) {
-        outcome.signal = WTERMSIG(status);
-      } else {
-        ++i;  // stopped or continued: still running
-        continue;
-      }
-      running.erase(running.begin() + static_cast<std::ptrdiff_t>(i));
-      any_ended = true;
-      on_end(outcome, state());
     }
-    if (!any_ended && !running.empty()) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    throw;
   }
 }
 

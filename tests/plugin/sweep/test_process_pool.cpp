@@ -1,8 +1,13 @@
 // The process pool: exit codes, signals, a program that cannot start, logs, environment
 // defaults, and never more than max_parallel jobs at once.
 
+#include <sys/wait.h>
+
+#include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstdlib>
+#include <stdexcept>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -81,6 +86,24 @@ TEST(ProcessPool, EnvironmentDefaultsDoNotReplaceTheCallersSettings) {
   runProcessPool({job}, 3, [](const ProcessOutcome& outcome, const PoolState&) { EXPECT_EQ(outcome.exit_code, 0); });
   const char* home = std::getenv("HOME");
   EXPECT_EQ(test::readText(job.log_file), std::string("mine default ") + (home ? home : "") + "\n");
+}
+
+}  // namespace
+
+namespace {
+
+TEST(ProcessPool, AThrowingCallbackStopsAndReapsTheJobsStillRunning) {
+  const std::vector<ProcessJob> jobs = {shell("exit 0", "quick.log"), shell("sleep 30", "slow1.log"),
+                                        shell("sleep 30", "slow2.log")};
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THROW(runProcessPool(jobs, 3,
+                              [](const ProcessOutcome&, const PoolState&) { throw std::runtime_error("stop"); }),
+               std::runtime_error);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 20.0)
+      << "the sleeping jobs were stopped, not waited for";
+  int status = 0;
+  EXPECT_EQ(::waitpid(-1, &status, WNOHANG), -1) << "no child is left unreaped";
+  EXPECT_EQ(errno, ECHILD);
 }
 
 }  // namespace

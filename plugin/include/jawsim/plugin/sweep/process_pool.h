@@ -40,7 +40,8 @@ struct PoolState {
 
 /// Runs `jobs` in list order, at most `max_parallel` (≥ 1) at a time, and calls `on_end` in the
 /// calling thread as each job ends (in the order they end). Returns when every job has ended.
-/// Children are reaped by their pids only, so other children of the caller are left alone.
+/// Children are reaped by their pids only, so other children of the caller are left alone. When
+/// `on_end` throws, the jobs still running are stopped (SIGTERM), reaped, and the exception goes on.
 void runProcessPool(const std::vector<ProcessJob>& jobs, int max_parallel,
                     const std::function<void(const ProcessOutcome&, const PoolState&)>& on_end);
 
