@@ -252,6 +252,28 @@ ReportResult writeReport(const ReportOptions& options) {
     }
   }
 
+  // Each input's pictures go to a folder of its own under out_dir; none may be an input's folder
+  // or lie inside one (`--out results` beside results/open would write into the run itself).
+  std::set<std::string> used_folders;
+  std::vector<std::string> folders;
+  for (const auto& input : inputs) {
+    const RunFolder* run = std::get_if<RunFolder>(&input);
+    folders.push_back(makeUniqueFolder(run ? run->label : "sweep_" + std::get<SweepFolder>(input).name, &used_folders));
+  }
+  for (const std::string& folder : folders) {
+    const fs::path pictures_dir = fs::weakly_canonical(options.out_dir / folder);
+    for (const auto& input : inputs) {
+      const fs::path input_dir = fs::weakly_canonical(std::holds_alternative<RunFolder>(input)
+                                                          ? std::get<RunFolder>(input).dir
+                                                          : std::get<SweepFolder>(input).dir);
+      const fs::path relative = pictures_dir.lexically_relative(input_dir);
+      const bool inside = !relative.empty() && *relative.begin() != "..";
+      JAWSIM_THROW_UNLESS(!inside, "jawsim report --out " + options.out_dir.string(),
+                          "its picture folder " + pictures_dir.string() + " would be inside the input folder " +
+                              input_dir.string(),
+                          "give an --out folder that is not the parent of an input, e.g. --out results/report");
+    }
+  }
   fs::create_directories(options.out_dir);
   ReportResult result;
   result.report_file = options.out_dir / "report.md";
@@ -272,17 +294,15 @@ ReportResult writeReport(const ReportOptions& options) {
      << " PNG files in the folders beside this file.\n\n";
   writePaperSection(md, paper_runs, notes);
 
-  std::set<std::string> used_folders;
   for (std::size_t i = 0; i < inputs.size(); ++i) {
     std::vector<Picture> pictures;
     if (const RunFolder* run = std::get_if<RunFolder>(&inputs[i])) {
-      pictures = writeRunPictures(*run, options.out_dir, makeUniqueFolder(run->label, &used_folders), options.picture_size);
+      pictures = writeRunPictures(*run, options.out_dir, folders[i], options.picture_size);
       writeRunSection(md, *run, run_metrics[i], pictures);
       ++result.num_runs;
     } else {
       const SweepFolder& sweep = std::get<SweepFolder>(inputs[i]);
-      pictures = writeSweepPictures(sweep, options.out_dir, makeUniqueFolder("sweep_" + sweep.name, &used_folders),
-                                    options.picture_size);
+      pictures = writeSweepPictures(sweep, options.out_dir, folders[i], options.picture_size);
       writeSweepSection(md, sweep, pictures);
       ++result.num_sweeps;
     }

@@ -320,6 +320,21 @@ TEST(ReportCommand, AFolderThatIsNeitherIsAnInputErrorAndNothingIsWritten) {
   EXPECT_NE(result.output.find("jawsim report --help"), std::string::npos) << result.output;
 }
 
+TEST(ReportCommand, AnOutputFolderThatWouldPutPicturesInsideAnInputIsRefused) {
+  const fs::path run = runShortOpening("nested/open_rigid", "models/parametric_jaw/parametric_jaw_rigid.urdf", "0.02");
+  ASSERT_TRUE(fs::exists(run / "summary.json"));
+  std::size_t files_before = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(run)) files_before += entry.is_regular_file();
+  // --out the run's parent: the run's pictures would go to parent/open_rigid, the run itself.
+  const Result result = runJawsim("report " + run.string() + " --out " + run.parent_path().string());
+  EXPECT_EQ(result.exit_code, 2) << result.output;
+  test::expectContains(result.output, {"jawsim: error: ", "inside the input folder", "Fix:"});
+  EXPECT_FALSE(fs::exists(run.parent_path() / "report.md"));
+  std::size_t files_after = 0;
+  for (const auto& entry : fs::recursive_directory_iterator(run)) files_after += entry.is_regular_file();
+  EXPECT_EQ(files_after, files_before) << "nothing was written into the run";
+}
+
 TEST(ReportCommand, HelpDescribesTheCommand) {
   Result result = runJawsim("report --help");
   EXPECT_EQ(result.exit_code, 0);
