@@ -2,7 +2,6 @@
 // docs/model-format.md (so it needs no shared data): exit codes, the files written, the
 // summary's keys, and errors for a bad scenario.
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -41,14 +40,12 @@ fs::path writeExample(const std::string& integrator) {
 
 struct Result {
   int exit_code;
-  std::string output;
+  std::string output;  ///< stdout, then stderr
 };
 
 Result runJawsim(const std::string& arguments) {
-  const fs::path log = test::scratchFolder() / "jawsim_output.txt";
-  const std::string command = std::string(JAWSIM_EXECUTABLE) + " " + arguments + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::readText(log)};
+  const test::JawsimCommand command = test::runJawsimCommand(arguments);
+  return {command.exit_code, command.output()};
 }
 
 TEST(CliRun, RunsTheDocumentedExampleAndWritesEveryTable) {

@@ -1,10 +1,13 @@
 #pragma once
-// Shared by the model tests: a scratch folder per process, a handcrafted model written in m or
-// mm, and the example model of docs/model-format.md.
+// Shared by the model tests (and the command-line tests): a scratch folder per process, running
+// the jawsim executable, a handcrafted model written in m or mm, and the example model of
+// docs/model-format.md.
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,6 +23,32 @@ inline std::filesystem::path scratchFolder() {
       std::filesystem::temp_directory_path() / ("jawsim_model_test_" + std::to_string(::getpid()));
   std::filesystem::create_directories(folder);
   return folder;
+}
+
+/// What a `jawsim` command printed and how it ended.
+struct JawsimCommand {
+  int exit_code = -1;     ///< −1 when it did not exit normally
+  std::string out, err;   ///< stdout, stderr
+  std::string output() const { return out + err; }
+};
+
+/// Runs the jawsim executable (JAWSIM_EXECUTABLE) with `arguments` through the shell, capturing
+/// stdout and stderr into this process's scratch folder.
+inline JawsimCommand runJawsimCommand(const std::string& arguments) {
+  const std::filesystem::path out = scratchFolder() / "jawsim_stdout.txt";
+  const std::filesystem::path err = scratchFolder() / "jawsim_stderr.txt";
+  const std::string command = std::string("\"") + JAWSIM_EXECUTABLE + "\" " + arguments + " >\"" + out.string() +
+                              "\" 2>\"" + err.string() + "\"";
+  const int status = std::system(command.c_str());
+  JawsimCommand result;
+  result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream out_in(out), err_in(err);
+  std::stringstream out_text, err_text;
+  out_text << out_in.rdbuf();
+  err_text << err_in.rdbuf();
+  result.out = out_text.str();
+  result.err = err_text.str();
+  return result;
 }
 
 /// Removes the scratch folder after the last test of the executable.

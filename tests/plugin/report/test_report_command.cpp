@@ -9,7 +9,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <regex>
@@ -35,14 +34,12 @@ using jawsim::plugin::report::Rgb;
 
 struct Result {
   int exit_code;
-  std::string output;
+  std::string output;  ///< stdout, then stderr
 };
 
 Result runJawsim(const std::string& arguments) {
-  const fs::path log = test::scratchFolder() / "jawsim_output.txt";
-  const std::string command = std::string(JAWSIM_EXECUTABLE) + " " + arguments + " > " + log.string() + " 2>&1";
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::readText(log)};
+  const test::JawsimCommand command = test::runJawsimCommand(arguments);
+  return {command.exit_code, command.output()};
 }
 
 /// scenarios/open.xml shortened to `duration_s` on `model` (relative to the source tree), run

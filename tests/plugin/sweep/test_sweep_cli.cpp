@@ -4,12 +4,10 @@
 // stronger opener opening wider, resuming, --jobs 2 against --jobs 1, a failing variant, and
 // bad sweep files and options that write nothing.
 
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -32,20 +30,6 @@ using jawsim::plugin::output::JsonValue;
 
 const fs::path kSource = JAWSIM_SOURCE_DIR;
 
-struct Result {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-Result runJawsim(const std::string& arguments) {
-  const fs::path out = test::scratchFolder() / "stdout.txt";
-  const fs::path err = test::scratchFolder() / "stderr.txt";
-  const std::string command =
-      std::string(JAWSIM_EXECUTABLE) + " " + arguments + " > " + out.string() + " 2> " + err.string();
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::readText(out), test::readText(err)};
-}
 
 /// The three-variant sweep: the anterior digastrics' maximal force at 10, 40 (the model's own)
 /// and 160 N, over the first 0.1 s of the opening.
@@ -94,7 +78,7 @@ const JsonValue& member(const JsonValue& object, const std::string& key) {
 TEST(SweepCli, RunsThreeVariantsAndCollectsTheFiguresOfTheirOwnResults) {
   const fs::path sweep = test::writeText("digastric.xml", kDigastricSweep);
   const fs::path out = test::scratchFolder() / "digastric";
-  const Result result = runJawsim("sweep " + sweep.string() + " --out " + out.string() + " --jobs 1");
+  const test::JawsimCommand result = test::runJawsimCommand("sweep " + sweep.string() + " --out " + out.string() + " --jobs 1");
   ASSERT_EQ(result.exit_code, 0) << result.out << result.err;
   for (const std::string& name : kVariants) {
     EXPECT_NE(result.out.find("] " + name + " completed in "), std::string::npos) << result.out;
@@ -186,12 +170,12 @@ fs::file_time_type ageFile(const fs::path& path) {
 TEST(SweepCli, ResumingSkipsCompletedVariantsAndRerunsAVariantWhoseScenarioChanged) {
   const fs::path sweep = test::writeText("resume.xml", kDigastricSweep);
   const fs::path out = test::scratchFolder() / "resume";
-  ASSERT_EQ(runJawsim("sweep " + sweep.string() + " --out " + out.string() + " --jobs 1").exit_code, 0);
+  ASSERT_EQ(test::runJawsimCommand("sweep " + sweep.string() + " --out " + out.string() + " --jobs 1").exit_code, 0);
   const std::string csv = test::readText(out / "sweep.csv");
   std::vector<fs::file_time_type> times;
   for (const std::string& name : kVariants) times.push_back(ageFile(out / "variants" / name / "summary.json"));
 
-  const Result again = runJawsim("sweep " + sweep.string() + " --out " + out.string() + " --jobs 1");
+  const test::JawsimCommand again = test::runJawsimCommand("sweep " + sweep.string() + " --out " + out.string() + " --jobs 1");
   ASSERT_EQ(again.exit_code, 0) << again.out << again.err;
   for (std::size_t v = 0; v < kVariants.size(); ++v) {
     EXPECT_NE(again.out.find(kVariants[v] + " completed earlier, not rerun"), std::string::npos) << again.out;
@@ -204,7 +188,7 @@ TEST(SweepCli, ResumingSkipsCompletedVariantsAndRerunsAVariantWhoseScenarioChang
   const fs::path changed = out / "variants/digastric_N_160/scenario.xml";
   const std::string written = test::readText(changed);
   test::writeText(fs::relative(changed, test::scratchFolder()).string(), written + "<!-- edited -->\n");
-  const Result rerun = runJawsim("sweep " + sweep.string() + " --out " + out.string() + " --jobs 1");
+  const test::JawsimCommand rerun = test::runJawsimCommand("sweep " + sweep.string() + " --out " + out.string() + " --jobs 1");
   ASSERT_EQ(rerun.exit_code, 0) << rerun.out << rerun.err;
   EXPECT_NE(rerun.out.find("] digastric_N_160 completed in "), std::string::npos) << rerun.out;
   EXPECT_NE(fs::last_write_time(out / "variants/digastric_N_160/summary.json"), times[2]);
@@ -220,8 +204,8 @@ TEST(SweepCli, TwoJobsGiveTheSameTableAsOne) {
   const fs::path sweep = test::writeText("jobs.xml", kDigastricSweep);
   const fs::path one = test::scratchFolder() / "jobs1";
   const fs::path two = test::scratchFolder() / "jobs2";
-  ASSERT_EQ(runJawsim("sweep " + sweep.string() + " --out " + one.string() + " --jobs 1 --quiet").exit_code, 0);
-  const Result parallel = runJawsim("sweep " + sweep.string() + " --out " + two.string() + " --jobs 2");
+  ASSERT_EQ(test::runJawsimCommand("sweep " + sweep.string() + " --out " + one.string() + " --jobs 1 --quiet").exit_code, 0);
+  const test::JawsimCommand parallel = test::runJawsimCommand("sweep " + sweep.string() + " --out " + two.string() + " --jobs 2");
   ASSERT_EQ(parallel.exit_code, 0) << parallel.out << parallel.err;
   EXPECT_NE(parallel.out.find("up to 2 at a time"), std::string::npos) << parallel.out;
   EXPECT_EQ(test::readText(two / "sweep.csv"), test::readText(one / "sweep.csv"));
@@ -244,7 +228,7 @@ TEST(SweepCli, AFailingVariantIsAFailedRowWithItsReasonAndTheOthersComplete) {
 </sweep>
 )");
   const fs::path out = test::scratchFolder() / "failing";
-  const Result result = runJawsim("sweep " + sweep.string() + " --out " + out.string() + " --jobs 2");
+  const test::JawsimCommand result = test::runJawsimCommand("sweep " + sweep.string() + " --out " + out.string() + " --jobs 2");
   EXPECT_EQ(result.exit_code, 1) << result.out << result.err;
   EXPECT_NE(result.out.find("] bad failed after "), std::string::npos) << result.out;
   EXPECT_NE(result.out.find("] good completed in "), std::string::npos) << result.out;
@@ -297,7 +281,7 @@ TEST(SweepCli, BadSweepFilesAndOptionsAreInputErrorsThatWriteNothing) {
   const fs::path out = test::scratchFolder() / "never_written";
   for (const Case& c : cases) {
     const fs::path sweep = test::writeText("bad_sweep.xml", c.text);
-    const Result result = runJawsim("sweep " + sweep.string() + " --out " + out.string());
+    const test::JawsimCommand result = test::runJawsimCommand("sweep " + sweep.string() + " --out " + out.string());
     EXPECT_EQ(result.exit_code, 2) << c.what << "\n" << result.out << result.err;
     test::expectContains(result.err, {"jawsim: error: " + test::at(sweep.string(), c.text, c.needle), "Fix: "});
     EXPECT_FALSE(fs::exists(out)) << c.what;
@@ -306,7 +290,7 @@ TEST(SweepCli, BadSweepFilesAndOptionsAreInputErrorsThatWriteNothing) {
   const fs::path good = test::writeText("good_sweep.xml", head + scenario + "  <variant name=\"a\"/>\n</sweep>\n");
   for (const std::string& options : {std::string("--jobs 0"), std::string("--jobs two"), std::string("--model nowhere.urdf"),
                                      std::string("--frobnicate")}) {
-    const Result result = runJawsim("sweep " + good.string() + " --out " + out.string() + " " + options);
+    const test::JawsimCommand result = test::runJawsimCommand("sweep " + good.string() + " --out " + out.string() + " " + options);
     EXPECT_EQ(result.exit_code, 2) << options << "\n" << result.out << result.err;
     EXPECT_NE(result.err.find("jawsim: error: "), std::string::npos) << options << result.err;
     EXPECT_FALSE(fs::exists(out)) << options;
@@ -314,10 +298,10 @@ TEST(SweepCli, BadSweepFilesAndOptionsAreInputErrorsThatWriteNothing) {
 }
 
 TEST(SweepCli, HelpDescribesTheCommand) {
-  const Result help = runJawsim("sweep --help");
+  const test::JawsimCommand help = test::runJawsimCommand("sweep --help");
   EXPECT_EQ(help.exit_code, 0);
   test::expectContains(help.out, {"usage: jawsim sweep SWEEP.xml", "--jobs N", "--model", "docs/sweep-format.md", "Exit codes"});
-  const Result top = runJawsim("--help");
+  const test::JawsimCommand top = test::runJawsimCommand("--help");
   EXPECT_NE(top.out.find("  sweep SWEEP.xml"), std::string::npos) << top.out;
 }
 
