@@ -142,6 +142,13 @@ TableStatistic parseStatistic(const StrictElement& element) {
   return TableStatistic::kMaxAbsDiffToReference;
 }
 
+/// A figure from summary.json or a disk's map takes no column or statistic (those belong to table).
+void rejectTableAttributes(const StrictElement& element, const std::string& problem, const std::string& fix) {
+  for (const char* attribute : {"column", "statistic"}) {
+    if (element.hasAttribute(attribute)) element.failAttribute(attribute, problem, fix);
+  }
+}
+
 FigureSpec readFigure(const StrictElement& element) {
   element.checkAttributes({"name", "summary", "table", "column", "statistic", "disk", "field"});
   element.checkChildren({});
@@ -163,11 +170,7 @@ FigureSpec readFigure(const StrictElement& element) {
                  "and statistic, or disk=\"disk_left\" with field (its map's difference to the reference's)");
   }
   if (from_disk) {
-    for (const char* attribute : {"column", "statistic"}) {
-      if (element.hasAttribute(attribute)) {
-        element.failAttribute(attribute, "is given with disk", "remove it: a disk figure takes disk and field");
-      }
-    }
+    rejectTableAttributes(element, "is given with disk", "remove it: a disk figure takes disk and field");
     figure.source_kind = FigureSource::kDiskFieldDifference;
     figure.disk = getNonEmptyString(element, "disk");
     figure.field = getNonEmptyString(element, "field");
@@ -175,11 +178,7 @@ FigureSpec readFigure(const StrictElement& element) {
   }
   if (element.hasAttribute("field")) element.failAttribute("field", "is given without disk", "add disk=\"disk_left\" or remove field");
   if (from_summary) {
-    for (const char* attribute : {"column", "statistic"}) {
-      if (element.hasAttribute(attribute)) {
-        element.failAttribute(attribute, "is given with summary", "remove it: column and statistic belong to table");
-      }
-    }
+    rejectTableAttributes(element, "is given with summary", "remove it: column and statistic belong to table");
     figure.source_kind = FigureSource::kSummary;
     figure.summary_path = getNonEmptyString(element, "summary");
     return figure;

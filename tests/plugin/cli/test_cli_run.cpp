@@ -38,24 +38,14 @@ fs::path writeExample(const std::string& integrator) {
 )");
 }
 
-struct Result {
-  int exit_code;
-  std::string output;  ///< stdout, then stderr
-};
-
-Result runJawsim(const std::string& arguments) {
-  const test::JawsimCommand command = test::runJawsimCommand(arguments);
-  return {command.exit_code, command.output()};
-}
-
 TEST(CliRun, RunsTheDocumentedExampleAndWritesEveryTable) {
   for (const std::string integrator : {"backward-euler", "rk-merson"}) {
     const fs::path scenario = writeExample(integrator);
     const fs::path out = test::scratchFolder() / ("run_" + integrator);
-    const Result result = runJawsim("run " + scenario.string() + " --out " + out.string());
-    ASSERT_EQ(result.exit_code, 0) << result.output;
-    EXPECT_NE(result.output.find("\"status\": \"completed\""), std::string::npos) << result.output;
-    EXPECT_NE(result.output.find("progress 100%"), std::string::npos) << "no progress lines:\n" << result.output;
+    const test::JawsimCommand result = test::runJawsimCommand("run " + scenario.string() + " --out " + out.string());
+    ASSERT_EQ(result.exit_code, 0) << result.output();
+    EXPECT_NE(result.output().find("\"status\": \"completed\""), std::string::npos) << result.output();
+    EXPECT_NE(result.output().find("progress 100%"), std::string::npos) << "no progress lines:\n" << result.output();
     for (const char* table : {"states", "muscles", "ligaments", "contact"}) {
       const auto sto = jawsim::plugin::output::readStoFile(out / (std::string(table) + ".sto"));
       EXPECT_EQ(sto.numRows(), 11) << table;
@@ -80,19 +70,19 @@ TEST(CliRun, ABadScenarioIsAnInputErrorThatNamesTheLineAndWritesNothing) {
   text = test::replaced(text, "target=\"closers\"", "target=\"chewers\"");
   const fs::path bad = test::writeText("example/bad.xml", text);
   const fs::path out = test::scratchFolder() / "run_bad";
-  const Result result = runJawsim("run " + bad.string() + " --out " + out.string());
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("bad.xml:8"), std::string::npos) << result.output;
-  EXPECT_NE(result.output.find("chewers"), std::string::npos) << result.output;
+  const test::JawsimCommand result = test::runJawsimCommand("run " + bad.string() + " --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output();
+  EXPECT_NE(result.output().find("bad.xml:8"), std::string::npos) << result.output();
+  EXPECT_NE(result.output().find("chewers"), std::string::npos) << result.output();
   EXPECT_FALSE(fs::exists(out / "summary.json"));
 }
 
 TEST(CliRun, UsageErrorsAndHelp) {
-  EXPECT_EQ(runJawsim("run").exit_code, 2);
-  const Result help = runJawsim("run --help");
+  EXPECT_EQ(test::runJawsimCommand("run").exit_code, 2);
+  const test::JawsimCommand help = test::runJawsimCommand("run --help");
   EXPECT_EQ(help.exit_code, 0);
-  EXPECT_NE(help.output.find("usage: jawsim run SCENARIO.xml"), std::string::npos);
-  EXPECT_NE(runJawsim("--help").output.find("run SCENARIO.xml"), std::string::npos);
+  EXPECT_NE(help.output().find("usage: jawsim run SCENARIO.xml"), std::string::npos);
+  EXPECT_NE(test::runJawsimCommand("--help").output().find("run SCENARIO.xml"), std::string::npos);
 }
 
 }  // namespace

@@ -32,16 +32,6 @@ using jawsim::plugin::report::Rgb;
 [[maybe_unused]] ::testing::Environment* const kCleanup =
     ::testing::AddGlobalTestEnvironment(new test::RemoveScratchFolder);
 
-struct Result {
-  int exit_code;
-  std::string output;  ///< stdout, then stderr
-};
-
-Result runJawsim(const std::string& arguments) {
-  const test::JawsimCommand command = test::runJawsimCommand(arguments);
-  return {command.exit_code, command.output()};
-}
-
 /// scenarios/open.xml shortened to `duration_s` on `model` (relative to the source tree), run
 /// into the scratch folder's `name`.
 fs::path runShortOpening(const std::string& name, const std::string& model, const std::string& duration_s) {
@@ -51,8 +41,8 @@ fs::path runShortOpening(const std::string& name, const std::string& model, cons
                             "file=\"" + (fs::path(JAWSIM_SOURCE_DIR) / model).string() + "\"");
   const fs::path file = test::writeText(name + ".xml", scenario);
   const fs::path out = test::scratchFolder() / name;
-  const Result result = runJawsim("run " + file.string() + " --out " + out.string() + " --quiet");
-  EXPECT_EQ(result.exit_code, 0) << result.output;
+  const test::JawsimCommand result = test::runJawsimCommand("run " + file.string() + " --out " + out.string() + " --quiet");
+  EXPECT_EQ(result.exit_code, 0) << result.output();
   return out;
 }
 
@@ -152,9 +142,9 @@ TEST(ReportCommand, RigidAndDiskRunsGiveLinkedPicturesAndThePaperTable) {
   const fs::path disks = runShortOpening("disk_open", "models/parametric_jaw/parametric_jaw.urdf", "0.03");
   ASSERT_TRUE(fs::exists(disks / "disk_left.pvd"));
   const fs::path out = test::scratchFolder() / "report_runs";
-  const Result result = runJawsim("report " + rigid.string() + " " + disks.string() + " --out " + out.string());
-  ASSERT_EQ(result.exit_code, 0) << result.output;
-  EXPECT_NE(result.output.find("report.md"), std::string::npos) << result.output;
+  const test::JawsimCommand result = test::runJawsimCommand("report " + rigid.string() + " " + disks.string() + " --out " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output();
+  EXPECT_NE(result.output().find("report.md"), std::string::npos) << result.output();
 
   const std::vector<std::string> links = expectLinkedNonBlankPictures(out);
   const std::set<std::string> linked(links.begin(), links.end());
@@ -240,8 +230,8 @@ TEST(ReportCommand, ASweepGivesItsFigurePicturesAndTableRows) {
 }
 )");
   const fs::path out = test::scratchFolder() / "report_sweep";
-  const Result result = runJawsim("report " + sweep.string() + " --out " + out.string());
-  ASSERT_EQ(result.exit_code, 0) << result.output;
+  const test::JawsimCommand result = test::runJawsimCommand("report " + sweep.string() + " --out " + out.string());
+  ASSERT_EQ(result.exit_code, 0) << result.output();
   const std::vector<std::string> links = expectLinkedNonBlankPictures(out);
   const std::set<std::string> linked(links.begin(), links.end());
   for (const std::string picture :
@@ -284,37 +274,37 @@ TEST(ReportCommand, AFolderThatIsNeitherIsAnInputErrorAndNothingIsWritten) {
   fs::create_directories(empty);
   test::writeText("not_a_run/notes.txt", "nothing here");
   const fs::path out = test::scratchFolder() / "report_bad";
-  Result result = runJawsim("report " + empty.string() + " --out " + out.string());
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  test::expectContains(result.output, {"jawsim: error: ", empty.string(), "neither a run folder", "Fix:", "jawsim run"});
+  test::JawsimCommand result = test::runJawsimCommand("report " + empty.string() + " --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output();
+  test::expectContains(result.output(), {"jawsim: error: ", empty.string(), "neither a run folder", "Fix:", "jawsim run"});
   EXPECT_FALSE(fs::exists(out));
   // A missing folder beside a good one: still nothing written.
   const fs::path good = test::scratchFolder() / "good_run";
   fs::create_directories(good);
   test::writeText("good_run/summary.json", "{\"scenario\": \"open\", \"status\": \"completed\"}\n");
   test::writeText("good_run/states.sto", "states\nversion=1\nnRows=1\nnColumns=2\ninDegrees=no\nendheader\ntime\tinterincisal_gap_m\n0\t0\n");
-  result = runJawsim("report " + good.string() + " " + (test::scratchFolder() / "missing").string() + " --out " + out.string());
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  test::expectContains(result.output, {"missing", "does not exist"});
+  result = test::runJawsimCommand("report " + good.string() + " " + (test::scratchFolder() / "missing").string() + " --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output();
+  test::expectContains(result.output(), {"missing", "does not exist"});
   EXPECT_FALSE(fs::exists(out));
   // A summary that is not a run's (a `jawsim fem` result).
   test::writeText("fem_result/summary.json", "{\"status\": \"completed\", \"nodes\": 8}\n");
-  result = runJawsim("report " + (test::scratchFolder() / "fem_result").string() + " --out " + out.string());
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  test::expectContains(result.output, {"summary.json", "no \"scenario\""});
+  result = test::runJawsimCommand("report " + (test::scratchFolder() / "fem_result").string() + " --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output();
+  test::expectContains(result.output(), {"summary.json", "no \"scenario\""});
   EXPECT_FALSE(fs::exists(out));
   // A malformed sweep.json names its key.
   test::writeText("bad_sweep/sweep.json",
                   "{\"name\": \"s\", \"sweep_file\": null, \"scenario_file\": null, \"model_file\": null, \"reference\": null,"
                   " \"parameters\": [], \"figures\": [], \"variants\": [{\"name\": \"a\", \"dir\": \"variants/a\", \"status\": \"done\"}]}\n");
-  result = runJawsim("report " + (test::scratchFolder() / "bad_sweep").string() + " --out " + out.string());
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  test::expectContains(result.output, {"sweep.json: variants[0].status", "'done'"});
+  result = test::runJawsimCommand("report " + (test::scratchFolder() / "bad_sweep").string() + " --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output();
+  test::expectContains(result.output(), {"sweep.json: variants[0].status", "'done'"});
   EXPECT_FALSE(fs::exists(out));
   // No folder at all is a usage error.
-  result = runJawsim("report --out " + out.string());
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  EXPECT_NE(result.output.find("jawsim report --help"), std::string::npos) << result.output;
+  result = test::runJawsimCommand("report --out " + out.string());
+  EXPECT_EQ(result.exit_code, 2) << result.output();
+  EXPECT_NE(result.output().find("jawsim report --help"), std::string::npos) << result.output();
 }
 
 TEST(ReportCommand, AnOutputFolderThatWouldPutPicturesInsideAnInputIsRefused) {
@@ -323,9 +313,9 @@ TEST(ReportCommand, AnOutputFolderThatWouldPutPicturesInsideAnInputIsRefused) {
   std::size_t files_before = 0;
   for (const auto& entry : fs::recursive_directory_iterator(run)) files_before += entry.is_regular_file();
   // --out the run's parent: the run's pictures would go to parent/open_rigid, the run itself.
-  const Result result = runJawsim("report " + run.string() + " --out " + run.parent_path().string());
-  EXPECT_EQ(result.exit_code, 2) << result.output;
-  test::expectContains(result.output, {"jawsim: error: ", "inside the input folder", "Fix:"});
+  const test::JawsimCommand result = test::runJawsimCommand("report " + run.string() + " --out " + run.parent_path().string());
+  EXPECT_EQ(result.exit_code, 2) << result.output();
+  test::expectContains(result.output(), {"jawsim: error: ", "inside the input folder", "Fix:"});
   EXPECT_FALSE(fs::exists(run.parent_path() / "report.md"));
   std::size_t files_after = 0;
   for (const auto& entry : fs::recursive_directory_iterator(run)) files_after += entry.is_regular_file();
@@ -333,11 +323,11 @@ TEST(ReportCommand, AnOutputFolderThatWouldPutPicturesInsideAnInputIsRefused) {
 }
 
 TEST(ReportCommand, HelpDescribesTheCommand) {
-  Result result = runJawsim("report --help");
+  test::JawsimCommand result = test::runJawsimCommand("report --help");
   EXPECT_EQ(result.exit_code, 0);
-  test::expectContains(result.output, {"usage: jawsim report RUN_OR_SWEEP_DIR... [--out REPORT_DIR]", "Sagl et al. (2019)"});
-  result = runJawsim("--help");
-  EXPECT_NE(result.output.find("report RUN_OR_SWEEP_DIR..."), std::string::npos) << result.output;
+  test::expectContains(result.output(), {"usage: jawsim report RUN_OR_SWEEP_DIR... [--out REPORT_DIR]", "Sagl et al. (2019)"});
+  result = test::runJawsimCommand("--help");
+  EXPECT_NE(result.output().find("report RUN_OR_SWEEP_DIR..."), std::string::npos) << result.output();
 }
 
 }  // namespace
