@@ -8,14 +8,14 @@
      The variants are named c1_<C1>__c2_<C2>, e.g. c1_9e4__c2_9e2.
 
      Runs on the project's FEM-disk default jaw; the converted anatomical model has the same
-     disk names and units: `jawsim sweep sweeps/material_sensitivity.xml
+     disk names and units: `jawsim sweep scenarios/sweeps/material_sensitivity.xml
      --model build/models/fem_jaw/fem_jaw.urdf`. The default jaw's disks do not yet carry the
      whole opening (models/README.md: a tet inverts at 0.213 s); such a variant is recorded as
      failed with that reason, and a <time duration_s="0.2"/> here shortens every run. -->
 <sweep version="1" name="material_sensitivity">
   <description>Disk material sensitivity of the maximum opening (Sagl et al. 2019): C1 x C2, 15 runs</description>
-  <scenario file="../scenarios/open.xml"/>
-  <model file="../models/parametric_jaw/parametric_jaw.urdf"/>
+  <scenario file="../open.xml"/>
+  <model file="../../models/parametric_jaw/parametric_jaw.urdf"/>
 
   <parameter name="c1" values="9e4 9e5 9e6">
     <set path="robot/jawsim/disk[@name='disk_left']/mooney_rivlin" attribute="c1_pa"/>

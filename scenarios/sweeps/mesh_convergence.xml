@@ -12,12 +12,12 @@
 
      The first 0.08 s of the maximum opening: the default jaw's disks run every mesh that far, but
      not much further (measured over 0.2 s: the 1.0, 0.8, 0.7 and 0.65 mm meshes failed at
-     0.089-0.191 s, models/README.md). sweeps/mesh_convergence_fem_jaw.xml runs the paper's
+     0.089-0.191 s, models/README.md). scenarios/sweeps/mesh_convergence_fem_jaw.xml runs the paper's
      whole opening on the anatomical model. -->
 <sweep version="1" name="mesh_convergence">
   <description>Disk mesh convergence: 8.5k to 20k tets per disk, the first 0.08 s of the opening</description>
-  <scenario file="../scenarios/open.xml"/>
-  <model file="../models/parametric_jaw/parametric_jaw.urdf"/>
+  <scenario file="../open.xml"/>
+  <model file="../../models/parametric_jaw/parametric_jaw.urdf"/>
   <time duration_s="0.08"/>
 
   <parameter name="max_edge_mm" values="1.0 0.9 0.8 0.7 0.65">

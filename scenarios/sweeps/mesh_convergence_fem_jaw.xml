@@ -12,8 +12,8 @@
      stress with the finest mesh's at the end of the whole maximum opening (0.75 s). -->
 <sweep version="1" name="mesh_convergence_fem_jaw">
   <description>Disk mesh convergence on the anatomical model: 8.4k to 18.4k tets for the left disk, the whole opening</description>
-  <scenario file="../scenarios/open.xml"/>
-  <model file="../build/models/fem_jaw/fem_jaw.urdf"/>
+  <scenario file="../open.xml"/>
+  <model file="../../build/models/fem_jaw/fem_jaw.urdf"/>
 
   <parameter name="max_edge_mm" values="1.4 1.3 1.25 1.2">
     <set path="robot/jawsim/disk[@name='disk_left']" attribute="max_edge_length"/>

@@ -1,5 +1,5 @@
 // The sweep file reader and the variant expansion: the documented example, the product's order
-// and names, explicit variants, the shipped sweeps (sweeps/*.xml) with their override values,
+// and names, explicit variants, the shipped sweeps (scenarios/sweeps/*.xml) with their override values,
 // and errors that name file:line <element> and the fix.
 
 #include <algorithm>
@@ -103,8 +103,8 @@ TEST(SweepReader, TheDocumentedExampleReadsAndExpandsAsDocsSay) {
   const std::string doc = test::readText(kSource / "docs/sweep-format.md");
   const std::string example = test::extractFencedBlock(doc, "xml sweep-example");
   ASSERT_FALSE(example.empty()) << "no ```xml sweep-example block in docs/sweep-format.md";
-  // Its relative paths are those of a file in sweeps/.
-  const Sweep sweep = parseSweep(example, "sweep-example.xml", kSource / "sweeps");
+  // Its relative paths are those of a file in scenarios/sweeps/.
+  const Sweep sweep = parseSweep(example, "sweep-example.xml", kSource / "scenarios/sweeps");
   const std::vector<Variant> variants = expandVariants(sweep);
   ASSERT_EQ(variants.size(), 16u);
   EXPECT_EQ(variants[0].name, "c1_9e4__c2_9");
@@ -116,7 +116,7 @@ TEST(SweepReader, TheDocumentedExampleReadsAndExpandsAsDocsSay) {
 }
 
 TEST(SweepReader, TheMaterialStudyExpandsToFifteenRunsOfThePapersValuesOnBothDisks) {
-  const Sweep sweep = readSweep(kSource / "sweeps/material_sensitivity.xml");
+  const Sweep sweep = readSweep(kSource / "scenarios/sweeps/material_sensitivity.xml");
   EXPECT_EQ(sweep.scenario_file, (kSource / "scenarios/open.xml").lexically_normal());
   ASSERT_TRUE(sweep.model_file.has_value());
   EXPECT_EQ(*sweep.model_file, (kSource / "models/parametric_jaw/parametric_jaw.urdf").lexically_normal());
@@ -181,7 +181,7 @@ TEST(SweepReader, TheMaterialStudyExpandsToFifteenRunsOfThePapersValuesOnBothDis
 }
 
 TEST(SweepReader, TheMeshConvergenceStudyExpandsToFiveMeshesOnBothDisks) {
-  const Sweep sweep = readSweep(kSource / "sweeps/mesh_convergence.xml");
+  const Sweep sweep = readSweep(kSource / "scenarios/sweeps/mesh_convergence.xml");
   const std::vector<Variant> variants = expandVariants(sweep);
   ASSERT_EQ(variants.size(), 5u);
   const std::vector<std::string> edges = {"1.0", "0.9", "0.8", "0.7", "0.65"};
@@ -219,7 +219,7 @@ TEST(SweepReader, TheAnatomicalMeshStudyRemeshesBothDisksAndKeepsTheConvertedMes
   if (!fs::exists(fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_jaw.urdf")) {
     GTEST_SKIP() << "no converted anatomical model (it is built from ../shared/anatomy, which is absent)";
   }
-  const Sweep sweep = readSweep(kSource / "sweeps/mesh_convergence_fem_jaw.xml");
+  const Sweep sweep = readSweep(kSource / "scenarios/sweeps/mesh_convergence_fem_jaw.xml");
   const std::vector<Variant> variants = expandVariants(sweep);
   ASSERT_EQ(variants.size(), 5u);
   EXPECT_EQ(variants.back().name, "surface_only");
