@@ -218,10 +218,10 @@
       <point body="mandible" point="-40.486419 47.7052872 37.33364"/>
       <point body="skull" point="-47.049736 1.4312215 -5.324311"/>
     </ligament>
-    <disk name="disk_left" side="left" mass_kg="0.0006" rayleigh_mass_per_s="40" rayleigh_stiffness_s="0" surface="meshes/disk_left.obj" radius_edge_ratio="2" preserve_surface="true">
+    <disk name="disk_left" side="left" mass_kg="0.0006" rayleigh_mass_per_s="40" rayleigh_stiffness_s="10" surface="meshes/disk_left.obj" radius_edge_ratio="2" preserve_surface="true">
       <mooney_rivlin c1_pa="900000" c2_pa="900" bulk_modulus_pa="90000000" bulk_potential="logarithmic"/>
     </disk>
-    <disk name="disk_right" side="right" mass_kg="0.0006" rayleigh_mass_per_s="40" rayleigh_stiffness_s="0" surface="meshes/disk_right.obj" radius_edge_ratio="2" preserve_surface="true">
+    <disk name="disk_right" side="right" mass_kg="0.0006" rayleigh_mass_per_s="40" rayleigh_stiffness_s="10" surface="meshes/disk_right.obj" radius_edge_ratio="2" preserve_surface="true">
       <mooney_rivlin c1_pa="900000" c2_pa="900" bulk_modulus_pa="90000000" bulk_potential="logarithmic"/>
     </disk>
     <cartilage name="cartilage_mandible_left" body="mandible" mesh="meshes/condyle_left.obj" kind="articular" thickness="0.4" youngs_modulus_pa="2700000" poissons_ratio="0.49" damping_n_s_per_m="175"/>

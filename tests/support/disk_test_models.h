@@ -47,6 +47,7 @@ struct DiskBetweenPlatesOptions {
   double mandible_mass_kg = 0.2;
   double disk_mass_kg = 0.6e-3;
   double rayleigh_mass_per_s = 40;
+  double rayleigh_stiffness_s = 0;     ///< β of the corotated stiffness damping
   /// Four taut disk ligaments from the middles of the disk's side faces to skull points 3 mm
   /// outward (as the capsule holds the TMJ disk): between frictionless plates a free disk is
   /// squeezed out sideways as soon as the plates tilt.
@@ -73,6 +74,7 @@ inline jawsim::plugin::model::JawModel makeDiskBetweenPlates(const DiskBetweenPl
                                            Eigen::Vector3i(o.divisions, o.divisions, std::max(1, o.divisions / 2)));
   disk.mass_kg = o.disk_mass_kg;
   disk.rayleigh_mass_per_s = o.rayleigh_mass_per_s;
+  disk.rayleigh_stiffness_s = o.rayleigh_stiffness_s;
   model.disks.push_back(disk);
   const auto addPlate = [&](const std::string& name, int body, double height_B_m, bool down) {
     Cartilage cartilage;

@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "jawsim/fem_disk/assembly/corotated_stiffness.h"
 #include "jawsim/fem_disk/assembly/fem_assembly.h"
 #include "jawsim/fem_disk/core/error.h"
 #include "jawsim/fem_disk/solver/linear_system.h"
@@ -120,7 +121,12 @@ StepReport BackwardEulerIntegrator::step(double h, const std::vector<int>& fixed
     // predictor x + h v), held for the whole step: the damping force is then linear in v⁺
     // and the Newton matrix below is its exact Jacobian.
     if (beta > 0) {
-      if (iteration == 0) s.damping_stiffness = s.data.stiffness;
+      if (iteration == 0 && model.getOptions().stiffness_damping == StiffnessDamping::kTangent) {
+        s.damping_stiffness = s.data.stiffness;
+      } else if (iteration == 0) {
+        const int inverted = calcCorotatedLinearStiffness(model, state->x + h * state->v, &s.damping_stiffness);
+        if (inverted >= 0) return inversionReport(inverted, "at the start of the step");
+      }
       const Eigen::VectorXd damping_force = s.damping_stiffness.selfadjointView<Eigen::Upper>() * v_new;
       residual += (h * beta) * damping_force;
     }

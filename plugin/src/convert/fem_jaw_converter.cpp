@@ -420,9 +420,11 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
   // (the rigid TMJ above goes only into fem_jaw_rigid.urdf; docs/fem-jaw-conversion.md)
   const YamlNode& fem_disks = yaml.at("fem_disks");
   const YamlNode& mooney_rivlin = fem_disks.at("material_alternative");
-  // The lineage's particle damping: D = αM (1/s). Its stiffness damping β = 10 s is left out: it
-  // would make the disk creep with a 10 s time constant (docs/fem-jaw-conversion.md).
+  // The lineage's Rayleigh damping D = αM + βK: particle damping α (1/s) and stiffness damping
+  // β = 10 s, the latter on the corotated stiffness (positive semi-definite; the tangent would
+  // make the Newton matrix indefinite under compression, docs/fem-jaw-conversion.md).
   const double rayleigh_alpha = fem_disks.at("damping").at("particle_damping").asDouble();
+  const double rayleigh_beta = fem_disks.at("damping").at("stiffness_damping").asDouble();
   std::ostringstream disks_xml;
   std::map<std::string, fem::TriMesh> disk_world_mm;  // data name (disc_left) → world mesh [mm]
   std::map<std::string, std::string> disk_name_of;    // data name → model name (disk_left)
@@ -448,7 +450,8 @@ FemJawConversionReport convertFemJaw(const fs::path& data_dir, const fs::path& o
     meshes.push_back({mesh_name, model::formatObj(world, file + from_data + "world (skull) frame; vertex order kept: FEM "
                                                                     "node i = vertex i")});
     disks_xml << "    <disk name=\"" << name << "\" side=\"" << side << "\" mass_kg=\"" << num(disk.at("mass_kg").asDouble())
-              << "\" rayleigh_mass_per_s=\"" << num(rayleigh_alpha) << "\" rayleigh_stiffness_s=\"0\" surface=\""
+              << "\" rayleigh_mass_per_s=\"" << num(rayleigh_alpha) << "\" rayleigh_stiffness_s=\"" << num(rayleigh_beta)
+              << "\" surface=\""
               << mesh_name << "\">\n"
               << "      <mooney_rivlin c1_pa=\"" << num(mooney_rivlin.at("C10_Pa").asDouble()) << "\" c2_pa=\""
               << num(mooney_rivlin.at("C01_Pa").asDouble()) << "\" bulk_modulus_pa=\""

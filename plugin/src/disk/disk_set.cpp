@@ -58,6 +58,7 @@ DiskBody makeDiskBody(const model::JawModel& model, int d, bool gravity) {
                                                       : fem::VolumetricFormulation::kElement;
   options.rayleigh_mass_per_s = disk.rayleigh_mass_per_s;
   options.rayleigh_stiffness_s = disk.rayleigh_stiffness_s;
+  options.stiffness_damping = disk.stiffness_damping;
   for (const model::DiskLigament& ligament : model.disk_ligaments) {
     if (ligament.disk == d) options.coupled_node_groups.push_back(ligament.nodes);
   }

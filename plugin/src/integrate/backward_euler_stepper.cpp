@@ -216,6 +216,10 @@ bool BackwardEulerStepper::tryLinearizedStep(double h) {
   const int nu = state_.getNU();
   const int nz = state_.getNZ();
   const int num_disks = disk_block_ ? disk_block_->numDisks() : 0;
+  if (disk_block_ && !disk_block_->beginStep(state_, h)) {
+    noteInversion();
+    return false;
+  }
   Iterate current;
   current.u = state_.getU();
   current.z = state_.getZ();
@@ -284,6 +288,10 @@ bool BackwardEulerStepper::tryNewton(double h) {
   const int nu = state_.getNU();
   const int nz = state_.getNZ();
   const int num_disks = disk_block_ ? disk_block_->numDisks() : 0;
+  if (disk_block_ && !disk_block_->beginStep(state_, h)) {
+    noteInversion();
+    return false;
+  }
   // Explicit predictor from the accelerations at t_n (the disks keep their velocities).
   Iterate current, trial;
   current.u = rigid_frozen_ ? state_.getU() : state_.getU() + h * state_.getUDot();

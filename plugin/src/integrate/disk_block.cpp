@@ -7,6 +7,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "jawsim/fem_disk/assembly/corotated_stiffness.h"
 #include "jawsim/fem_disk/core/error.h"
 
 namespace jawsim::plugin::integrate::internal {
@@ -31,7 +32,7 @@ DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForce
   for (const disk::DiskBody& body : disks.getDiskSet().getDisks()) {
     const fem::FemModel& fem = *body.fem;
     fem_data_.emplace_back(fem);
-    stiffness_.push_back(fem.getStiffnessPattern());
+    damping_stiffness_.push_back(fem.getStiffnessPattern());
     matrix_.push_back(fem.getStiffnessPattern());
     std::vector<int> diagonal(fem.numDofs());
     const fem::SparseMatrix& pattern = fem.getStiffnessPattern();
@@ -46,6 +47,27 @@ DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForce
   border_B_.resize(numDisks());
   border_E_.resize(numDisks());
   base_force_.resize(numDisks());
+}
+
+bool DiskBlock::beginStep(const SimTK::State& state_n, double h) {
+  inverted_disk_ = inverted_element_ = -1;
+  for (int d = 0; d < numDisks(); ++d) {
+    const fem::FemModel& fem = *disks_.getDiskSet().getDisks()[d].fem;
+    const fem::FemModelOptions& options = fem.getOptions();
+    if (options.rayleigh_stiffness_s == 0 || options.stiffness_damping != fem::StiffnessDamping::kCorotatedLinear) {
+      continue;
+    }
+    const Clock::time_point start = Clock::now();
+    const Eigen::VectorXd predictor = disks_.getNodePositions(state_n, d) + h * disks_.getNodeVelocities(state_n, d);
+    const int inverted = fem::calcCorotatedLinearStiffness(fem, predictor, &damping_stiffness_[d]);
+    times_.assembly_s += secondsSince(start);
+    if (inverted >= 0) {
+      inverted_disk_ = d;
+      inverted_element_ = inverted;
+      return false;
+    }
+  }
+  return true;
 }
 
 std::vector<Eigen::VectorXd> DiskBlock::getVelocities(const SimTK::State& state) const {
@@ -95,7 +117,7 @@ double DiskBlock::calcResidual(const SimTK::State& state_n, const SimTK::State& 
     const double alpha = fem.getOptions().rayleigh_mass_per_s, beta = fem.getOptions().rayleigh_stiffness_s;
     Eigen::VectorXd force = fem_data_[d].internal_force + body.gravity_force_N + evaluation.node_force_N[d];
     if (beta != 0) {
-      const Eigen::VectorXd Kv = stiffness_[d].selfadjointView<Eigen::Upper>() * v[d];
+      const Eigen::VectorXd Kv = damping_stiffness_[d].selfadjointView<Eigen::Upper>() * v[d];
       force -= beta * Kv;
     }
     Eigen::VectorXd& r = (*r_v)[d];
@@ -128,12 +150,14 @@ void DiskBlock::beginMatrix(const SimTK::State& trial, double h, bool anticipate
     fem::calcFemState(fem, disks_.getNodePositions(trial, d), fem::AssemblyOutput::kForceAndStiffness,
                       &fem_data_[d]);
     const double alpha = fem.getOptions().rayleigh_mass_per_s, beta = fem.getOptions().rayleigh_stiffness_s;
-    if (beta != 0) stiffness_[d] = fem_data_[d].stiffness;  // held for the residual's βKv
+    if (beta != 0 && fem.getOptions().stiffness_damping == fem::StiffnessDamping::kTangent) {
+      damping_stiffness_[d] = fem_data_[d].stiffness;  // held for the residual's βKv
+    }
     fem::SparseMatrix& A = matrix_[d];
     const double* K = fem_data_[d].stiffness.valuePtr();
+    const double* K_beta = damping_stiffness_[d].valuePtr();
     double* a = A.valuePtr();
-    const double k_scale = h * h + h * beta;
-    for (Eigen::Index i = 0; i < A.nonZeros(); ++i) a[i] = k_scale * K[i];
+    for (Eigen::Index i = 0; i < A.nonZeros(); ++i) a[i] = h * h * K[i] + h * beta * K_beta[i];
     const Eigen::VectorXd& mass = fem.getLumpedMass();
     for (int k = 0; k < fem.numDofs(); ++k) a[diagonal_[d][k]] += (1 + h * alpha) * mass[k / 3];
     times_.assembly_s += secondsSince(start);

@@ -133,9 +133,12 @@ ParametricJawReport generateParametricJaw(const fs::path& out_dir, const Paramet
   // --- the disk model's TMJ: disks, articular cartilage layers, contacts, disk ligaments -------
   std::ostringstream disks;
   const TmjShapeOptions& t = options.tmj;
+  // The lineage's disk damping (model.yaml fem_disks.damping): α = 40 1/s and β = 10 s, the
+  // latter on the corotated stiffness (the default). With β the disks carry the opening,
+  // protrusion and chewing in full (models/README.md).
   for (int s = 0; s < 2; ++s) {
     disks << "    <disk name=\"disk_" << sides[s] << "\" side=\"" << sides[s]
-          << "\" mass_kg=\"0.0006\" rayleigh_mass_per_s=\"40\" rayleigh_stiffness_s=\"0\" surface=\"meshes/disk_"
+          << "\" mass_kg=\"0.0006\" rayleigh_mass_per_s=\"40\" rayleigh_stiffness_s=\"10\" surface=\"meshes/disk_"
           << sides[s] << ".obj\"";
     if (options.disk_max_edge_mm > 0) disks << " max_edge_length=\"" << num(options.disk_max_edge_mm) << "\"";
     disks << " radius_edge_ratio=\"" << num(options.disk_radius_edge_ratio) << "\" preserve_surface=\"true\"";

@@ -131,8 +131,8 @@ class DiskElementReader {
   // --- <disk> --------------------------------------------------------------------------------
 
   void readDisk(const ExtensionElement& e) {
-    e.checkAttributes({"name", "side", "mass_kg", "rayleigh_mass_per_s", "rayleigh_stiffness_s", "mesh", "surface",
-                       "max_edge_length", "radius_edge_ratio", "preserve_surface"});
+    e.checkAttributes({"name", "side", "mass_kg", "rayleigh_mass_per_s", "rayleigh_stiffness_s", "stiffness_damping", "mesh",
+                       "surface", "max_edge_length", "radius_edge_ratio", "preserve_surface"});
     e.checkChildren({"mooney_rivlin"});
     Disk disk;
     disk.name = uniqueName(e, disk_names_);
@@ -140,6 +140,10 @@ class DiskElementReader {
     disk.mass_kg = positive(e, "mass_kg");
     disk.rayleigh_mass_per_s = nonNegative(e, "rayleigh_mass_per_s", 0.0);
     disk.rayleigh_stiffness_s = nonNegative(e, "rayleigh_stiffness_s", 0.0);
+    disk.stiffness_damping = e.has("stiffness_damping") &&
+                                     e.getChoice("stiffness_damping", {"corotated", "tangent"}) == "tangent"
+                                 ? fem::StiffnessDamping::kTangent
+                                 : fem::StiffnessDamping::kCorotatedLinear;
 
     const ExtensionElement material = e.requiredChild("mooney_rivlin");
     material.checkAttributes({"c1_pa", "c2_pa", "bulk_modulus_pa", "volumetric", "bulk_potential"});

@@ -180,7 +180,10 @@ std::string formatModelSummary(const JawModel& model) {
                      formatNumber(d.material.bulk_modulus_pa),
                  std::string(d.material.nodal_volumetric ? "nodal" : "element") +
                      (d.material.logarithmic_bulk_potential ? ", (ln J)^2" : ", (J-1)^2"),
-                 formatNumber(d.rayleigh_mass_per_s) + ", " + formatNumber(d.rayleigh_stiffness_s)});
+                 formatNumber(d.rayleigh_mass_per_s) + ", " + formatNumber(d.rayleigh_stiffness_s) +
+                     (d.rayleigh_stiffness_s == 0                                           ? ""
+                      : d.stiffness_damping == fem::StiffnessDamping::kTangent ? " (tangent)"
+                                                                               : " (corotated)")});
     }
     table.print(out);
   }

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "jawsim/fem_disk/material/mooney_rivlin.h"
+#include "jawsim/fem_disk/assembly/corotated_stiffness.h"
 #include "jawsim/fem_disk/assembly/fem_assembly.h"
 #include "jawsim/fem_disk/mesh/box_mesh.h"
 
@@ -136,11 +137,13 @@ TEST(BackwardEuler, PrescribedVelocitiesAreImposed) {
   EXPECT_NEAR(s.x[2] - model.getRestPositions()[2], -0.02 * 10e-3, 1e-15);
 }
 
-FemModel dampedBlock(double alpha_per_s, double beta_s) {
+FemModel dampedBlock(double alpha_per_s, double beta_s,
+                     StiffnessDamping stiffness_damping = StiffnessDamping::kTangent) {
   FemModelOptions options;
   options.density_kg_per_m3 = 1150;
   options.rayleigh_mass_per_s = alpha_per_s;
   options.rayleigh_stiffness_s = beta_s;
+  options.stiffness_damping = stiffness_damping;
   auto material = std::make_shared<MooneyRivlinMaterial>(9e5, 9e2, VolumetricEnergy(VolumetricLaw::kQuadratic, 9e7));
   return FemModel(makeBoxTetMesh(Eigen::Vector3d::Zero(), Eigen::Vector3d(6e-3, 4e-3, 2e-3), Eigen::Vector3i(3, 2, 2)),
                   material, options, "damped block");
@@ -195,6 +198,60 @@ TEST(BackwardEuler, StiffnessProportionalDampingEntersTheImplicitEquation) {
   FemBodyState s0 = before;
   ASSERT_TRUE(be0.step(h, {}, {}, {}, &s0).ok);
   EXPECT_LT(be.calcKineticEnergy(s.v), be0.calcKineticEnergy(s0.v));
+}
+
+TEST(BackwardEuler, CorotatedStiffnessDampingIsHeldFromThePredictor) {
+  // Full Newton with D = βK_c(x + h v), the corotated stiffness at the step's predictor:
+  // M (v⁺ − v) = h [f_int(x⁺) − β K_c(x + h v) v⁺].
+  const double beta = 10, h = 1e-3;
+  const FemModel model = dampedBlock(0, beta, StiffnessDamping::kCorotatedLinear);
+  BackwardEulerOptions options;
+  options.mode = BackwardEulerMode::kFullNewton;
+  // hβK_c outweighs the nodal masses some 10⁷-fold here, which puts the round-off floor of
+  // the velocity update near 1e-8 of the velocity: the default 1e-10 would never be met.
+  options.velocity_tolerance = 1e-6;
+  BackwardEulerIntegrator be(model, options);
+  FemBodyState s = initialState(model);
+  for (int n = 0; n < model.numNodes(); ++n) s.x[3 * n] *= 1.1;
+  const FemBodyState before = s;
+  const StepReport report = be.step(h, {}, {}, {}, &s);
+  ASSERT_TRUE(report.ok) << report.failure;
+  FemData data(model);
+  calcFemState(model, s.x, AssemblyOutput::kForce, &data);
+  SparseMatrix K_c;
+  ASSERT_EQ(calcCorotatedLinearStiffness(model, before.x + h * before.v, &K_c), -1);
+  Eigen::VectorXd lumped(model.numDofs());
+  for (int n = 0; n < model.numNodes(); ++n) lumped.segment<3>(3 * n).setConstant(model.getLumpedMass()[n]);
+  const Eigen::VectorXd lhs = lumped.cwiseProduct(s.v - before.v);
+  const Eigen::VectorXd damping = K_c.selfadjointView<Eigen::Upper>() * s.v;
+  const Eigen::VectorXd rhs = h * (data.internal_force - beta * damping);
+  EXPECT_LT((lhs - rhs).norm(), 1e-7 * (h * data.internal_force).norm());
+  EXPECT_LT((be.calcDampingForce(s.v) - beta * damping).norm(), 1e-12 * (beta * damping).norm());
+}
+
+TEST(BackwardEuler, CorotatedStiffnessDampingLeavesARigidSpinUndamped) {
+  // Objectivity: a body spinning rigidly about its centre is not deformed, so stiffness
+  // damping must not slow it. βK of the rest shape (not turned with the body) would stop it
+  // within a few steps at β = 10 s, and so does K_c held from the step's start x (measured:
+  // the kinetic energy falls to 1e-13 of its start): the velocity at the step's end turns by hω
+  // against that frame, which K_c reads as a contraction rate hω². Held from the predictor
+  // x + hv, the frame is the step end's to O(h²), and the spin keeps its energy.
+  const double h = 1e-3, omega = 20;  // rad/s about z
+  const auto keptKineticEnergy = [&](double beta) {
+    const FemModel model = dampedBlock(0, beta, StiffnessDamping::kCorotatedLinear);
+    BackwardEulerIntegrator be(model, {});
+    FemBodyState s = initialState(model);
+    const Eigen::Vector3d centre(3e-3, 2e-3, 1e-3);
+    for (int n = 0; n < model.numNodes(); ++n) {
+      s.v.segment<3>(3 * n) = Eigen::Vector3d(0, 0, omega).cross(s.x.segment<3>(3 * n) - centre);
+    }
+    const double start = be.calcKineticEnergy(s.v);
+    for (int k = 0; k < 50; ++k) EXPECT_TRUE(be.step(h, {}, {}, {}, &s).ok);
+    return be.calcKineticEnergy(s.v) / start;
+  };
+  const double undamped = keptKineticEnergy(0), damped = keptKineticEnergy(10);
+  EXPECT_GT(undamped, 0.9);
+  EXPECT_GT(damped, 0.9 * undamped);
 }
 
 }  // namespace

@@ -493,7 +493,8 @@ TEST(FemJawConverter, TheDiskModelHasDisksLayersAndLigamentsAndNoRigidTmj) {
   for (const tinyxml2::XMLElement* d = disk_ext->FirstChildElement("disk"); d; d = d->NextSiblingElement("disk")) {
     EXPECT_DOUBLE_EQ(attributeDouble(d, "mass_kg"), 0.6e-3);
     EXPECT_DOUBLE_EQ(attributeDouble(d, "rayleigh_mass_per_s"), 40);
-    EXPECT_DOUBLE_EQ(attributeDouble(d, "rayleigh_stiffness_s"), 0);
+    EXPECT_DOUBLE_EQ(attributeDouble(d, "rayleigh_stiffness_s"), 10) << "the lineage's stiffness damping";
+    EXPECT_EQ(d->Attribute("stiffness_damping"), nullptr) << "corotated, the default";
     EXPECT_EQ(d->Attribute("max_edge_length"), nullptr) << "the lineage's tetgen -pQ: no refinement";
     EXPECT_TRUE(fs::exists(c.out_dir / d->Attribute("surface"))) << d->Attribute("surface");
     const tinyxml2::XMLElement* mr = d->FirstChildElement("mooney_rivlin");

@@ -42,8 +42,13 @@ Residuals calcResiduals(const JawSystem& jaw, DiskBlock* block, const SimTK::Sta
   return r;
 }
 
-TEST(DiskBlock, MatrixBlocksMatchFiniteDifferencesOfTheCoupledResidual) {
+// With β > 0, A also holds hβK_c, the corotated stiffness damping held from the predictor.
+class DiskBlockJacobians : public testing::TestWithParam<double> {};
+
+TEST_P(DiskBlockJacobians, MatrixBlocksMatchFiniteDifferencesOfTheCoupledResidual) {
   jaw_test::DiskBetweenPlatesOptions options;
+  options.rayleigh_stiffness_s = GetParam();
+  const int checks_before = jawsim::test::derivativeChecksRun();
   auto model = std::make_shared<const jawsim::plugin::model::JawModel>(jaw_test::makeDiskBetweenPlates(options));
   JawSystem jaw(model, std::make_shared<jawsim::plugin::muscle::ConstantExcitation>(std::vector<double>{}));
   const jawsim::plugin::disk::DiskForces& disks = *jaw.getDiskForces();
@@ -62,6 +67,7 @@ TEST(DiskBlock, MatrixBlocksMatchFiniteDifferencesOfTheCoupledResidual) {
   jaw.getSystem().realize(state_n, SimTK::Stage::Acceleration);
   std::vector<Eigen::VectorXd> v = block.getVelocities(state_n);
   SimTK::Vector u = state_n.getU();
+  ASSERT_TRUE(block.beginStep(state_n, kStep));
   calcResiduals(jaw, &block, state_n, u, v, &trial);
   block.evaluateContacts(trial);
   ASSERT_GT(block.getContactCount(), 10);
@@ -121,7 +127,12 @@ TEST(DiskBlock, MatrixBlocksMatchFiniteDifferencesOfTheCoupledResidual) {
   }
   EXPECT_GT(E.norm(), 0);
   EXPECT_GT(B.norm(), 0);
-  EXPECT_GE(jawsim::test::derivativeChecksRun(), static_cast<int>(columns.size() + u.size()));
+  EXPECT_EQ(jawsim::test::derivativeChecksRun() - checks_before, static_cast<int>(columns.size() + u.size()));
 }
+
+INSTANTIATE_TEST_SUITE_P(StiffnessDamping, DiskBlockJacobians, testing::Values(0.0, 10.0),
+                         [](const testing::TestParamInfo<double>& param) {
+                           return param.param == 0 ? std::string("None") : std::string("CorotatedBeta10s");
+                         });
 
 }  // namespace

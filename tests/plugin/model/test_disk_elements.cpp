@@ -277,6 +277,22 @@ TEST_F(DiskElements, TheBulkPotentialIsQuadraticUnlessLogarithmicIsAsked) {
   test::expectContains(loadError(bad), {"bulk_potential", "cubic", "quadratic", "logarithmic"});
 }
 
+TEST_F(DiskElements, StiffnessDampingIsCorotatedUnlessTangentIsAsked) {
+  const std::string damped =
+      test::replaced(diskModel(), "rayleigh_mass_per_s=\"40\"", "rayleigh_mass_per_s=\"40\" rayleigh_stiffness_s=\"10\"");
+  const auto corotated = loadText(damped);
+  EXPECT_DOUBLE_EQ(corotated->disks[0].rayleigh_stiffness_s, 10);
+  EXPECT_EQ(corotated->disks[0].stiffness_damping, fem::StiffnessDamping::kCorotatedLinear);
+  EXPECT_NE(formatModelSummary(*corotated).find("40, 10 (corotated)"), std::string::npos);
+  const auto tangent = loadText(test::replaced(damped, "rayleigh_stiffness_s", "stiffness_damping=\"tangent\" rayleigh_stiffness_s"));
+  EXPECT_EQ(tangent->disks[0].stiffness_damping, fem::StiffnessDamping::kTangent);
+  EXPECT_NE(formatModelSummary(*tangent).find("40, 10 (tangent)"), std::string::npos);
+  const std::string bad = test::replaced(damped, "rayleigh_stiffness_s", "stiffness_damping=\"rest\" rayleigh_stiffness_s");
+  test::expectContains(loadError(bad), {"stiffness_damping", "rest", "corotated", "tangent"});
+  test::expectContains(loadError(test::replaced(damped, "rayleigh_stiffness_s=\"10\"", "rayleigh_stiffness_s=\"-10\"")),
+                       {"rayleigh_stiffness_s"});
+}
+
 TEST_F(DiskElements, SummaryListsDisksLayersContactsAndLigaments) {
   const std::string summary = formatModelSummary(*loadText(diskModel()));
   for (const char* part : {"disks: 1", "cartilages: 2", "disk contacts: 2", "disk ligaments: 4", "disk_left", "fossa",

@@ -30,12 +30,20 @@ using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 ///    has more non-zeros.
 enum class VolumetricFormulation { kElement, kNodal };
 
+/// The stiffness K_β of the Rayleigh term βK_β v.
+///  - kTangent: the tangent ∂²W/∂x² (ArtiSynth's choice). Under compression its geometric
+///    part can make it indefinite, and with β ≫ h the Newton matrix then is too.
+///  - kCorotatedLinear: the corotated small-strain stiffness (corotated_stiffness.h), positive
+///    semi-definite and objective for every deformation.
+enum class StiffnessDamping { kTangent, kCorotatedLinear };
+
 struct FemModelOptions {
   double density_kg_per_m3 = 1000;
   VolumetricFormulation volumetric = VolumetricFormulation::kElement;
   /// Rayleigh damping D = α M + β K: α [1/s], β [s].
   double rayleigh_mass_per_s = 0;
   double rayleigh_stiffness_s = 0;
+  StiffnessDamping stiffness_damping = StiffnessDamping::kTangent;
   /// Threads for assembly (0: the OpenMP default). At most 2 are used (the schedule has two
   /// parts; more cores go to assembling the two disks concurrently), and meshes under 2048 tets
   /// run on one. Results are bitwise identical for any value.

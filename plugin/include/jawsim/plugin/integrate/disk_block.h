@@ -56,6 +56,13 @@ class DiskBlock {
   DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks);
 
   int numDisks() const { return static_cast<int>(fem_data_.size()); }
+  /// At the start of a step h from `state_n`: the corotated damping stiffness K_β of the disks
+  /// that use one, at the predictor x_n + h v_n and held for the step, so that the damping force
+  /// −βK_β v is linear in v and A holds its exact Jacobian hβK_β. (Held from x_n it would read the
+  /// turn hω of a spinning disk's velocity within the step as a contraction rate, and damp the
+  /// spin: fem_disk's BackwardEuler tests.) Returns false (getInvertedElement names it) for an
+  /// inverted tet.
+  bool beginStep(const SimTK::State& state_n, double h);
   /// The disks' velocities in `state` (the predictor of a step).
   std::vector<Eigen::VectorXd> getVelocities(const SimTK::State& state) const;
   /// Writes x = x_n + h v and v into `trial` (x_n from `state_n`).
@@ -107,7 +114,9 @@ class DiskBlock {
   const SimTK::MultibodySystem& system_;
   const disk::DiskForces& disks_;
   std::vector<fem::FemData> fem_data_;          ///< [disks] scratch of calcFemState
-  std::vector<fem::SparseMatrix> stiffness_;    ///< [disks] K held from the last matrix (β term)
+  /// [disks] K_β of the damping βK_β v: the tangent held from the last matrix, or the corotated
+  /// stiffness at the step's start (fem::StiffnessDamping).
+  std::vector<fem::SparseMatrix> damping_stiffness_;
   std::vector<fem::SparseMatrix> matrix_;       ///< [disks] A
   std::vector<std::vector<int>> diagonal_;      ///< [disks][3N] value positions of A's diagonal
   std::vector<Eigen::MatrixXd> border_B_;       ///< [disks] 3N × nu

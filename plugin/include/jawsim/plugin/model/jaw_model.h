@@ -16,6 +16,7 @@
 
 #include <Eigen/Core>
 
+#include "jawsim/fem_disk/assembly/fem_model.h"
 #include "jawsim/fem_disk/contact/cartilage_layer.h"
 #include "jawsim/fem_disk/contact/ef_contact.h"
 #include "jawsim/fem_disk/contact/elastic_foundation_law.h"
@@ -191,6 +192,9 @@ struct Disk {
   double mass_kg = 0.6e-3;           ///< total mass; the density is mass / rest volume
   double rayleigh_mass_per_s = 0;    ///< α of D = αM + βK [1/s]
   double rayleigh_stiffness_s = 0;   ///< β [s]
+  /// The stiffness K of the β term: corotated linear (default; positive semi-definite) or the
+  /// tangent (fem::StiffnessDamping).
+  fem::StiffnessDamping stiffness_damping = fem::StiffnessDamping::kCorotatedLinear;
 };
 
 /// An elastic-foundation cartilage layer on a rigid body (Bei & Fregly 2004; Sagl et al. 2019).
