@@ -17,10 +17,13 @@
      The amplitudes are fractions of maximal excitation chosen within the 10-40 % MVC that the
      closers reach in chewing a soft bolus; the knots are jawsim's, not measured data. -->
 <scenario version="1" name="chew">
-  <description>One right-side chewing cycle, default jaw (rigid TMJ)</description>
-  <!-- On the project's own default jaw with a rigid TMJ; `--model` takes the FEM-disk models as
-       for the other scenarios (scenarios/open.xml). -->
-  <model file="../models/parametric_jaw/parametric_jaw_rigid.urdf"/>
+  <description>One right-side chewing cycle, default jaw (FEM disks)</description>
+  <!-- On the project's own default jaw (models/parametric_jaw, runs on a fresh clone) with its
+       FEM TMJ disks between elastic-foundation cartilage layers. `--model
+       models/parametric_jaw/parametric_jaw_rigid.urdf` takes the same jaw with a rigid TMJ (seconds
+       instead of a minute or two) and, where ../shared is present, `--model
+       build/models/fem_jaw/fem_jaw.urdf` the converted anatomical model. -->
+  <model file="../models/parametric_jaw/parametric_jaw.urdf"/>
   <time duration_s="0.8" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>

@@ -7,13 +7,14 @@
      The converted lineage model already has its hyoid shifted by (0, +7, -7) mm, as the paper's
      opening task requires. -->
 <scenario version="1" name="open">
-  <description>Maximum opening, default jaw (rigid TMJ)</description>
-  <!-- On the project's own default jaw (models/parametric_jaw, runs on a fresh clone) with a
-       rigid TMJ. The FEM-disk models: `--model models/parametric_jaw/parametric_jaw.urdf` (its
-       disks carry the whole rest only: the opening fails at t = 0.28 s, models/README.md) and, where
-       ../shared is present, the converted anatomical `--model build/models/fem_jaw/fem_jaw.urdf`
-       (the whole opening runs there at 1 ms, about a minute on two cores). -->
-  <model file="../models/parametric_jaw/parametric_jaw_rigid.urdf"/>
+  <description>Maximum opening, default jaw (FEM disks)</description>
+  <!-- On the project's own default jaw (models/parametric_jaw, runs on a fresh clone) with its
+       FEM TMJ disks between elastic-foundation cartilage layers. `--model
+       models/parametric_jaw/parametric_jaw_rigid.urdf` takes the same jaw with a rigid TMJ (seconds
+       instead of a minute or two) and, where ../shared is present, `--model
+       build/models/fem_jaw/fem_jaw.urdf` the converted anatomical model
+       (the whole opening runs there at 1 ms too). -->
+  <model file="../models/parametric_jaw/parametric_jaw.urdf"/>
   <time duration_s="0.75" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>

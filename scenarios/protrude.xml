@@ -3,13 +3,14 @@
      superior heads) at maximum, with a low co-activation of the closers and the jaw-opening
      suprahyoids for stability. -->
 <scenario version="1" name="protrude">
-  <description>Protrusion, default jaw (rigid TMJ)</description>
-  <!-- On the project's own default jaw (models/parametric_jaw, runs on a fresh clone) with a
-       rigid TMJ. The FEM-disk models: `--model models/parametric_jaw/parametric_jaw.urdf` (its
-       disks carry the whole rest only: the opening fails at t = 0.28 s, models/README.md) and, where
-       ../shared is present, the converted anatomical `--model build/models/fem_jaw/fem_jaw.urdf`
-       (the whole protrusion runs there at 1 ms). -->
-  <model file="../models/parametric_jaw/parametric_jaw_rigid.urdf"/>
+  <description>Protrusion, default jaw (FEM disks)</description>
+  <!-- On the project's own default jaw (models/parametric_jaw, runs on a fresh clone) with its
+       FEM TMJ disks between elastic-foundation cartilage layers. `--model
+       models/parametric_jaw/parametric_jaw_rigid.urdf` takes the same jaw with a rigid TMJ (seconds
+       instead of a minute or two) and, where ../shared is present, `--model
+       build/models/fem_jaw/fem_jaw.urdf` the converted anatomical model
+       (the whole protrusion runs there at 1 ms too). -->
+  <model file="../models/parametric_jaw/parametric_jaw.urdf"/>
   <time duration_s="0.75" step_s="0.001"/>
   <integrator type="backward-euler"/>
   <gravity enabled="true"/>

@@ -1,7 +1,8 @@
 // The FEM-disk anatomical model (fem_jaw.urdf) through the scenario runner with the coupled
 // linearised backward Euler at 1 ms: the first 20 ms of maximum opening with every output, and
-// the whole opening and the whole protrusion (issue 4's stability test: no step cut,
-// penetration below the layer thickness, the disks carried along with their condyles).
+// the whole opening, protrusion and clench (issue 4's stability test: no step cut, penetration
+// below the layer thickness, the disks held in their joints; issue 5's full-length checks
+// against the paper: gap, peak disk stress, TMJ load direction).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -42,14 +43,19 @@ jawsim::plugin::run::RunResult runOnDisks(const std::string& task, double durati
   return jawsim::plugin::run::runScenario(scenario, options);
 }
 
+/// How a task moves the disks: with the condyles down the eminences, or held in place.
+enum class DiskTravel { kForward, kInPlace };
+
 /// Runs the whole `task` on the disk model at 1 ms and checks issue 4's stability criteria: no
-/// step cut, d < h throughout, the disks in contact with both cartilages at the end and carried
-/// forward with their condyles; with `min_gap_m` > 0 the largest gap lies in (min_gap_m, 50 mm).
-void expectTheWholeTaskHoldsTheDisks(const std::string& task, double min_gap_m) {
+/// step cut, d < h throughout, the disks in contact with both cartilages at the end and held in
+/// the joint (kForward: carried forward with their condyles; kInPlace: within 1 mm of them);
+/// with `min_gap_m` > 0 the largest gap lies in (min_gap_m, 50 mm). Returns the summary.
+JsonValue expectTheWholeTaskHoldsTheDisks(const std::string& task, double min_gap_m, DiskTravel travel) {
   const std::string name = task + "_disks_full";
   const jawsim::plugin::run::RunResult result = runOnDisks(task, -1, 1e-3, name);
   const fs::path out = outDir(name);
-  ASSERT_TRUE(result.completed) << result.summary.find("error")->asString();
+  EXPECT_TRUE(result.completed) << result.summary.find("error")->asString();
+  if (!result.completed) return result.summary;
   const JsonValue& summary = result.summary;
   EXPECT_EQ(scenario_test::number(summary, "step_cuts"), 0);
   EXPECT_NEAR(scenario_test::number(summary, "simulated_time_s"),
@@ -60,30 +66,55 @@ void expectTheWholeTaskHoldsTheDisks(const std::string& task, double min_gap_m) 
     EXPECT_GT(gap, min_gap_m);
     EXPECT_LT(gap, 0.05);
   }
-  // Held in the joint: at the end each disk still touches both its cartilages, and it has been
-  // carried forward with its condyle (which moves more than 5 mm forward), by at least a third
-  // of the condyle's travel and not past it (in vivo the disk travels about half to two thirds
-  // of the condyle's distance, rotating back over it).
+  // Held in the joint: at the end each disk still touches both its cartilages. In a forward
+  // task it has been carried forward with its condyle (which moves more than 5 mm forward), by
+  // at least a third of the condyle's travel and not past it (in vivo the disk travels about
+  // half to two thirds of the condyle's distance, rotating back over it).
   const auto contact = jawsim::plugin::output::readStoFile(out / "contact.sto");
   const JsonValue* condyles = summary.find("final_condyle_displacement_m");
-  ASSERT_NE(condyles, nullptr);
+  EXPECT_NE(condyles, nullptr);
+  if (condyles == nullptr) return summary;
   for (const char* side : {"left", "right"}) {
     for (const char* layer : {"mandible", "skull"}) {
       const int column = contact.findColumn(std::string("disk_") + side + "_" + layer + "_nodes");
-      ASSERT_GE(column, 0);
-      EXPECT_GT(contact.rows.back()[column], 10) << side << " " << layer;
+      EXPECT_GE(column, 0);
+      if (column >= 0) {
+        EXPECT_GT(contact.rows.back()[column], 10) << side << " " << layer;
+      }
     }
     const JsonValue* xyz = condyles->find(side);
-    ASSERT_NE(xyz, nullptr);
-    ASSERT_EQ(xyz->items().size(), 3u);
+    EXPECT_TRUE(xyz != nullptr && xyz->items().size() == 3u);
+    if (xyz == nullptr || xyz->items().size() != 3u) continue;
     const Eigen::Vector3d condyle(xyz->items()[0].asNumber(), xyz->items()[1].asNumber(), xyz->items()[2].asNumber());
     const auto frames = jawsim::fem::readPvd((out / (std::string("disk_") + side + ".pvd")).string());
-    ASSERT_FALSE(frames.empty());
+    EXPECT_FALSE(frames.empty());
+    if (frames.empty()) continue;
     const Eigen::Vector3d disk = jaw_test::calcMeanDisplacement(out / frames.back().file);
+    if (travel == DiskTravel::kInPlace) {
+      // Clenching squeezed the disks out sideways, frictionless, until the stiffness damping
+      // went in (docs/fem-jaw-conversion.md): now they stay with their condyles.
+      EXPECT_LT((disk - condyle).norm(), 1e-3) << side << ": disk " << disk.transpose() << ", condyle " << condyle.transpose();
+      continue;
+    }
     // Anterior is −y in the lineage's frame.
     EXPECT_LT(condyle.y(), -5e-3) << side;
     EXPECT_GT(disk.y() / condyle.y(), 1.0 / 3.0) << side << ": disk " << disk.transpose() << ", condyle " << condyle.transpose();
     EXPECT_LT(disk.y() / condyle.y(), 1.0) << side;
+  }
+  return summary;
+}
+
+/// The paper's check of a task's disk stresses (issue 5): each disk's peak von Mises stress
+/// within 0.3× to 3× of Sagl et al. 2019's (read from their figures 5 and 6).
+void expectPeakVonMisesNearThePapers(const JsonValue& summary, double paper_pa) {
+  const JsonValue* disks = summary.find("disks");
+  ASSERT_NE(disks, nullptr);
+  for (const char* side : {"left", "right"}) {
+    const JsonValue* disk = disks->find(side);
+    ASSERT_NE(disk, nullptr) << side;
+    const double peak = disk->find("peak_von_mises_pa")->asNumber();
+    EXPECT_GT(peak, 0.3 * paper_pa) << side;
+    EXPECT_LT(peak, 3 * paper_pa) << side;
   }
 }
 
@@ -132,16 +163,40 @@ TEST(OpenWithDisks, TheFirstStepsRunWithoutCutsAndWriteTheDiskOutputs) {
   for (const auto& row : contact.rows) EXPECT_GE(row[column], 0);
 }
 
+// The whole opening (issue 5's full-length run): a 20–50 mm gap (the paper: 30 mm) and peak disk
+// von Mises stresses near the paper's 250 kPa (measured: 329 and 369 kPa).
 TEST(OpenWithDisks, TheWholeOpeningRunsWithoutCutsAndTheDisksGoAlongWithTheCondyles) {
   SKIP_WITHOUT_DISK_MODEL();
-  expectTheWholeTaskHoldsTheDisks("open", 0.02);
+  const JsonValue summary = expectTheWholeTaskHoldsTheDisks("open", 0.02, DiskTravel::kForward);
+  expectPeakVonMisesNearThePapers(summary, 250e3);
+}
+
+// The whole clench (issues 4 and 5): no cut, the disks held in their joints, peak von Mises near the
+// paper's 500 kPa (measured: 274 and 316 kPa), and the TMJs loaded superiorly and anteriorly (what
+// each disk applies to the skull's layer points up, +z, and forward, −y).
+TEST(ClenchWithDisks, TheWholeClenchRunsWithoutCutsHoldsTheDisksAndLoadsTheEminences) {
+  SKIP_WITHOUT_DISK_MODEL();
+  const JsonValue summary = expectTheWholeTaskHoldsTheDisks("clench", 0, DiskTravel::kInPlace);
+  expectPeakVonMisesNearThePapers(summary, 500e3);
+  const auto contact = jawsim::plugin::output::readStoFile(outDir("clench_disks_full") / "contact.sto");
+  const auto& last = contact.rows.back();
+  const double bite = last[contact.findColumn("bite_force_N")];
+  EXPECT_GT(bite, 100.0);
+  for (const char* side : {"left", "right"}) {
+    const std::string reaction = std::string("tmj_") + side + "_reaction_";
+    const int y = contact.findColumn(reaction + "y_N"), z = contact.findColumn(reaction + "z_N");
+    ASSERT_TRUE(y >= 0 && z >= 0) << side;
+    EXPECT_GT(last[z], 0.1 * bite) << side << ": superior";
+    EXPECT_LT(last[y], 0.0) << side << ": anterior";
+    EXPECT_LT(-last[y], last[z]) << side << ": mostly superior";
+  }
 }
 
 // Protrusion: the condyles slide some 7 mm forward and 4 mm down the eminences under the
 // lateral pterygoids, the disks carried along (measured: 0.6 of the condyles' travel).
 TEST(ProtrudeWithDisks, TheWholeProtrusionRunsWithoutCutsAndCarriesTheDisks) {
   SKIP_WITHOUT_DISK_MODEL();
-  expectTheWholeTaskHoldsTheDisks("protrude", 0.0);
+  expectTheWholeTaskHoldsTheDisks("protrude", 0.0, DiskTravel::kForward);
 }
 
 // Step-size convergence (issue 4): the lower incisor's position after the first 0.1 s of opening

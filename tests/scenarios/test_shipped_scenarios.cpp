@@ -1,8 +1,7 @@
-// Every shipped scenario (scenarios/*.xml) runs on the project's own default jaw, as a fresh
-// clone has it (no ../shared needed), shortened to 0.1 s where the full task would cost CI too
-// much, with a physical check of what the task does. The FEM-disk variant of the default jaw
-// runs the whole rest (the opening is tests/plugin/make_model's 0.15 s run; protrusion, clenching
-// and chewing cut steps or fail within their first 0.13 s on it, models/README.md).
+// Every shipped scenario (scenarios/*.xml) runs on the project's own default jaw with its FEM
+// disks, as a fresh clone has it (no ../shared needed), shortened to 0.1 s where the full task
+// would cost CI too much, with a physical check of what the task does: chewing and rest run
+// whole. The rigid-TMJ variant of the default jaw runs the opening.
 
 #include <gtest/gtest.h>
 
@@ -54,11 +53,13 @@ std::vector<double> column(const StoTable& table, const std::string& label) {
   return values;
 }
 
-/// What every run must satisfy: at most `max_step_cuts` cut steps, finite states, contact forces, pressures and areas
-/// finite and non-negative (the EF law and the bite planes only push), penetrations within h.
-void expectSoundRun(const SmokeRun& run, int max_step_cuts = 0, double cartilage_thickness_m = 0.4e-3) {
+/// What every run must satisfy: no cut step, finite states, contact forces, pressures and areas
+/// finite and non-negative (the EF law and the bite planes only push), penetrations within the
+/// default jaw's cartilage thickness h = 0.4 mm.
+void expectSoundRun(const SmokeRun& run) {
+  constexpr double cartilage_thickness_m = 0.4e-3;
   ASSERT_TRUE(run.result.completed) << run.result.summary.dump();
-  EXPECT_LE(number(run.result.summary, "step_cuts"), max_step_cuts);
+  EXPECT_EQ(number(run.result.summary, "step_cuts"), 0);
   for (const auto& row : run.states.rows) {
     for (double value : row) ASSERT_TRUE(std::isfinite(value));
   }
@@ -84,8 +85,25 @@ void expectSoundRun(const SmokeRun& run, int max_step_cuts = 0, double cartilage
   EXPECT_GT(checked, 0) << "no contact column was checked";
 }
 
-fs::path defaultDiskJaw() {
-  return fs::path(JAWSIM_SOURCE_DIR) / "models/parametric_jaw/parametric_jaw.urdf";
+fs::path defaultRigidJaw() {
+  return fs::path(JAWSIM_SOURCE_DIR) / "models/parametric_jaw/parametric_jaw_rigid.urdf";
+}
+
+/// With disks: every disk's element quality held (no tet inverted: the run would have stopped),
+/// its peak stresses finite and positive, the disks touching their cartilage.
+void expectSoundDisks(const SmokeRun& run) {
+  const auto* disks = run.result.summary.find("disks");
+  ASSERT_NE(disks, nullptr);
+  for (const char* side : {"left", "right"}) {
+    const auto* disk = disks->find(side);
+    ASSERT_NE(disk, nullptr) << side;
+    for (const char* key : {"peak_von_mises_pa", "peak_max_principal_pa"}) {
+      const double value = disk->find(key)->asNumber();
+      EXPECT_TRUE(std::isfinite(value)) << side << " " << key;
+    }
+    EXPECT_GT(disk->find("peak_von_mises_pa")->asNumber(), 0) << side;
+  }
+  EXPECT_GT(number(run.result.summary, "peak_contact_pressure_pa"), 0.0) << "the disks touch the cartilage";
 }
 
 TEST(ShippedScenarios, AllRunOnTheDefaultJawByDefault) {
@@ -95,26 +113,38 @@ TEST(ShippedScenarios, AllRunOnTheDefaultJawByDefault) {
     shipped.insert(entry.path().stem().string());
     const auto scenario = jawsim::plugin::scenario::readScenario(entry.path());
     EXPECT_EQ(fs::weakly_canonical(scenario.model_file),
-              fs::weakly_canonical(fs::path(JAWSIM_SOURCE_DIR) / "models/parametric_jaw/parametric_jaw_rigid.urdf"))
+              fs::weakly_canonical(fs::path(JAWSIM_SOURCE_DIR) / "models/parametric_jaw/parametric_jaw.urdf"))
         << entry.path();
   }
   // Each has its smoke test below; a new scenario must get one.
   EXPECT_EQ(shipped, (std::set<std::string>{"chew", "clench", "open", "protrude", "rest"}));
 }
 
-TEST(ShippedScenarios, OpenWidensTheGapMonotonicallyInItsFirst100Ms) {
-  const SmokeRun run = runShipped("open", 0.1);
-  expectSoundRun(run);
+void expectTheGapWidensMonotonically(const SmokeRun& run) {
   const auto gap = column(run.states, "interincisal_gap_m");
   ASSERT_GE(gap.size(), 20u);
   for (size_t k = 1; k < gap.size(); ++k) EXPECT_GE(gap[k], gap[k - 1] - 1e-7) << "row " << k;
   EXPECT_GT(gap.back(), gap.front() + 5e-3);
 }
 
+TEST(ShippedScenarios, OpenWidensTheGapMonotonicallyInItsFirst100Ms) {
+  const SmokeRun run = runShipped("open", 0.1);
+  expectSoundRun(run);
+  expectSoundDisks(run);
+  expectTheGapWidensMonotonically(run);
+}
+
+TEST(ShippedScenarios, OpenRunsOnTheRigidVariantToo) {
+  const SmokeRun run = runShipped("open", 0.1, defaultRigidJaw());
+  expectSoundRun(run);
+  EXPECT_EQ(run.result.summary.find("disks"), nullptr);
+  expectTheGapWidensMonotonically(run);
+}
+
 TEST(ShippedScenarios, ClenchHoldsTheJawInOcclusionWithAPositiveBiteForce) {
   const SmokeRun run = runShipped("clench", 0.1);
-  // Newton halves a step or two where the mandible, accelerating up, meets its bite planes.
-  expectSoundRun(run, 3);
+  expectSoundRun(run);
+  expectSoundDisks(run);
   const auto gap = column(run.states, "interincisal_gap_m");
   const auto bite = column(run.contact, "bite_force_N");
   ASSERT_FALSE(gap.empty());
@@ -122,22 +152,31 @@ TEST(ShippedScenarios, ClenchHoldsTheJawInOcclusionWithAPositiveBiteForce) {
   for (double g : gap) EXPECT_LT(g, 4e-3) << "clenching must not open the jaw";
   EXPECT_GT(bite.back(), 50.0) << "at half excitation the closers press the teeth together";
   for (size_t k = 1; k < bite.size(); ++k) EXPECT_GE(bite[k], 0.0);
-  // The condyles load the eminences superiorly and anteriorly (the skull's force on the mandible,
-  // tmj_*_F, points down and back: −z, +y), and carry a good part of what the closers pull.
+  // No bouncing on the teeth: once they bear load the bite force does not halve between samples
+  // (without the stepper's rigid corrections it swung between 15 and 1100 N, then to 13 kN).
+  for (size_t k = 1; k < bite.size(); ++k) {
+    if (bite[k - 1] > 50.0) {
+      EXPECT_GT(bite[k], 0.5 * bite[k - 1]) << "row " << k;
+    }
+  }
+  // The condyles load the eminences superiorly and anteriorly through the disks (what each disk
+  // applies to the skull's layer, tmj_*_reaction, points up and forward: +z, −y), and carry a good
+  // part of what the closers pull.
   for (const char* side : {"left", "right"}) {
-    const std::string tmj = std::string("tmj_") + side + "_F_";
+    const std::string tmj = std::string("tmj_") + side + "_reaction_";
     const auto y = column(run.contact, tmj + "y_N"), z = column(run.contact, tmj + "z_N");
     ASSERT_FALSE(y.empty() || z.empty()) << side;
     const double fy = y.back(), fz = z.back();
-    EXPECT_LT(fz, -0.1 * bite.back()) << side;
-    EXPECT_GT(fy, 0.0) << side;
-    EXPECT_LT(fy, -fz) << side << ": mostly superior";
+    EXPECT_GT(fz, 0.1 * bite.back()) << side;
+    EXPECT_LT(fy, 0.0) << side;
+    EXPECT_LT(-fy, fz) << side << ": mostly superior";
   }
 }
 
 TEST(ShippedScenarios, RestLetsTheJawDropUnderGravity) {
   const SmokeRun run = runShipped("rest", 0.1);
   expectSoundRun(run);
+  expectSoundDisks(run);
   const auto z = column(run.states, "incisor_z_m");
   ASSERT_FALSE(z.empty());
   EXPECT_LT(z.back(), z.front() - 0.2e-3) << "with 0.08 % closer activity the jaw falls open";
@@ -147,14 +186,16 @@ TEST(ShippedScenarios, RestLetsTheJawDropUnderGravity) {
 TEST(ShippedScenarios, ProtrudeBringsTheIncisorForwardInItsFirst100Ms) {
   const SmokeRun run = runShipped("protrude", 0.1);
   expectSoundRun(run);
+  expectSoundDisks(run);
   const auto y = column(run.states, "incisor_y_m");  // anterior is −y
   ASSERT_FALSE(y.empty());
   EXPECT_LT(y.back(), y.front() - 0.2e-3);
 }
 
 TEST(ShippedScenarios, ChewOpensSwingsToTheWorkingSideAndClosesOntoTheTeeth) {
-  const SmokeRun run = runShipped("chew", 0);  // the whole 0.8 s cycle (rigid: about a second)
+  const SmokeRun run = runShipped("chew", 0);  // the whole 0.8 s cycle: about 2 minutes
   expectSoundRun(run);
+  expectSoundDisks(run);
   const auto gap = column(run.states, "interincisal_gap_m");
   const auto x = column(run.states, "incisor_x_m");  // the right (working) side is −x
   const auto bite = column(run.contact, "bite_force_N");
@@ -176,10 +217,10 @@ TEST(ShippedScenarios, ChewOpensSwingsToTheWorkingSideAndClosesOntoTheTeeth) {
   EXPECT_LT(gap.back(), 4e-3);
 }
 
-TEST(ShippedScenariosOnDisks, RestRunsItsWhole2sOnTheDefaultJawsDisks) {
-  const SmokeRun run = runShipped("rest", 0, defaultDiskJaw());  // 2 s: about 2 minutes
+TEST(ShippedScenarios, RestRunsItsWhole2sAndSettles) {
+  const SmokeRun run = runShipped("rest", 0);  // 2 s: about 4 minutes
   expectSoundRun(run);
-  EXPECT_GT(number(run.result.summary, "peak_contact_pressure_pa"), 0.0) << "the disks touch the cartilage";
+  expectSoundDisks(run);
   EXPECT_LT(number(run.result.summary, "max_disk_penetration_m"), 0.4e-3);
   const double gap = number(run.result.summary, "final_interincisal_gap_m");
   EXPECT_GT(gap, 0.5e-3) << "the teeth part at rest";

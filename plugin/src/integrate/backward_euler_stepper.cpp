@@ -18,6 +18,10 @@ constexpr double kSlowConvergenceRatio = 0.5;
 constexpr double kRunawayRatio = 10;
 // The most Newton corrections a linearised step of a rigid model takes (see correctRigid).
 constexpr int kMaxRigidCorrections = 4;
+// The rigid residual ‖r_u‖∞ [m/s or rad/s] above which a disk model's linearised update is
+// corrected: a velocity error of this size is a missed contact (the jaw moves at tenths of m/s;
+// smooth steps leave r_u below 0.2, a step onto the teeth 10 to 1000).
+constexpr double kDiskModelCorrectionResidual = 1.0;
 
 double maxAbs(const SimTK::Vector& v) {
   double m = 0;
@@ -242,13 +246,21 @@ bool BackwardEulerStepper::tryLinearizedStep(double h) {
     noteInversion();
     return false;
   }
-  // Without disks the update is followed by Newton corrections of the rigid unknowns: alone, it
-  // made a mandible meeting its bite planes bounce with growing amplitude (measured: 9 kN against
-  // a steady 907 N in clenching). With disks they are not made: every variant tried (rigid
-  // Newton with the disks held or following linearly, modified Newton on the coupled system)
-  // drove the residual of the disks' nonsmooth contacts into inverted tets in the opening that
-  // the single update runs through without a cut.
-  const int corrections = disk_block_ || rigid_frozen_ ? 0 : correctRigid(h, &current);
+  // The update is followed by Newton corrections of the rigid unknowns (the disks' velocities
+  // held): alone, it made a mandible meeting its bite planes bounce with growing amplitude
+  // (measured: 9 kN against a steady 907 N in clenching). With disks only an update that missed a
+  // rigid contact within the step is corrected, one whose rigid residual exceeds
+  // kDiskModelCorrectionResidual: corrected always, the Gauss–Seidel split of a disk held
+  // against a moving condyle drove the default jaw's rest and chewing into inverted tets
+  // (measured: at 1.01 s and 0.40 s); never, its clench and chew bounced on the teeth between
+  // 88 N and 13 kN from step to step, to penetrations past h (models/README.md).
+  const bool correct =
+      !rigid_frozen_ && (!disk_block_ || current.r_u.lpNorm<Eigen::Infinity>() > kDiskModelCorrectionResidual);
+  if (disk_block_ && correct) {
+    jacobian_lu_.compute(calcRigidJacobian(h, current, false));
+    ++stats_.jacobian_updates;
+  }
+  const int corrections = correct ? correctRigid(h, &current) : 0;
   return acceptTrial(1 + corrections);
 }
 

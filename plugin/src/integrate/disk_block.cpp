@@ -51,21 +51,30 @@ DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForce
 
 bool DiskBlock::beginStep(const SimTK::State& state_n, double h) {
   inverted_disk_ = inverted_element_ = -1;
-  for (int d = 0; d < numDisks(); ++d) {
-    const fem::FemModel& fem = *disks_.getDiskSet().getDisks()[d].fem;
-    const fem::FemModelOptions& options = fem.getOptions();
+  const Clock::time_point start = Clock::now();
+  const int num_disks = numDisks();
+  std::vector<Eigen::VectorXd> predictor(static_cast<size_t>(num_disks));
+  for (int d = 0; d < num_disks; ++d) {
+    const fem::FemModelOptions& options = disks_.getDiskSet().getDisks()[d].fem->getOptions();
     if (options.rayleigh_stiffness_s == 0 || options.stiffness_damping != fem::StiffnessDamping::kCorotatedLinear) {
       continue;
     }
-    const Clock::time_point start = Clock::now();
-    const Eigen::VectorXd predictor = disks_.getNodePositions(state_n, d) + h * disks_.getNodeVelocities(state_n, d);
-    const int inverted = fem::calcCorotatedLinearStiffness(fem, predictor, &damping_stiffness_[d]);
-    times_.assembly_s += secondsSince(start);
-    if (inverted >= 0) {
-      inverted_disk_ = d;
-      inverted_element_ = inverted;
-      return false;
-    }
+    predictor[d] = disks_.getNodePositions(state_n, d) + h * disks_.getNodeVelocities(state_n, d);
+  }
+  std::vector<int> inverted(static_cast<size_t>(num_disks), -1);
+  // The disks are independent: one thread each (the assembly is serial within a disk).
+#pragma omp parallel for num_threads(2) schedule(static, 1) if (num_disks > 1)
+  for (int d = 0; d < num_disks; ++d) {
+    if (predictor[d].size() == 0) continue;
+    inverted[d] = fem::calcCorotatedLinearStiffness(*disks_.getDiskSet().getDisks()[d].fem, predictor[d],
+                                                    &damping_stiffness_[d]);
+  }
+  times_.assembly_s += secondsSince(start);
+  for (int d = 0; d < num_disks; ++d) {
+    if (inverted[d] < 0) continue;
+    inverted_disk_ = d;
+    inverted_element_ = inverted[d];
+    return false;
   }
   return true;
 }

@@ -37,7 +37,7 @@ using jawsim::plugin::report::Rgb;
 fs::path runShortOpening(const std::string& name, const std::string& model, const std::string& duration_s) {
   std::string scenario = test::readText(fs::path(JAWSIM_SOURCE_DIR) / "scenarios/open.xml");
   scenario = test::replaced(scenario, "duration_s=\"0.75\"", "duration_s=\"" + duration_s + "\"");
-  scenario = test::replaced(scenario, "file=\"../models/parametric_jaw/parametric_jaw_rigid.urdf\"",
+  scenario = test::replaced(scenario, "file=\"../models/parametric_jaw/parametric_jaw.urdf\"",
                             "file=\"" + (fs::path(JAWSIM_SOURCE_DIR) / model).string() + "\"");
   const fs::path file = test::writeText(name + ".xml", scenario);
   const fs::path out = test::scratchFolder() / name;
@@ -139,7 +139,7 @@ std::string format4(double value) {
 
 TEST(ReportCommand, RigidAndDiskRunsGiveLinkedPicturesAndThePaperTable) {
   const fs::path rigid = runShortOpening("rigid_open", "models/parametric_jaw/parametric_jaw_rigid.urdf", "0.05");
-  const fs::path disks = runShortOpening("disk_open", "models/parametric_jaw/parametric_jaw.urdf", "0.03");
+  const fs::path disks = runShortOpening("disk_open", "models/parametric_jaw/parametric_jaw.urdf", "0.06");
   ASSERT_TRUE(fs::exists(disks / "disk_left.pvd"));
   const fs::path out = test::scratchFolder() / "report_runs";
   const test::JawsimCommand result = test::runJawsimCommand("report " + rigid.string() + " " + disks.string() + " --out " + out.string());
@@ -195,7 +195,7 @@ TEST(ReportCommand, RigidAndDiskRunsGiveLinkedPicturesAndThePaperTable) {
   const auto summary = jawsim::plugin::output::readJsonFile(disks / "summary.json");
   const double peak_kpa = 1e-3 * std::max(summary.find("disks")->find("left")->find("peak_von_mises_pa")->asNumber(),
                                           summary.find("disks")->find("right")->find("peak_von_mises_pa")->asNumber());
-  EXPECT_NE(markdown.find("| peak disk von Mises [kPa] | open | `disk_open` (0.03 s) | ~250 | " + format4(peak_kpa) + " |"),
+  EXPECT_NE(markdown.find("| peak disk von Mises [kPa] | open | `disk_open` (0.06 s) | ~250 | " + format4(peak_kpa) + " |"),
             std::string::npos)
       << markdown;
   EXPECT_EQ(markdown.find("| peak disk von Mises [kPa] | open | `rigid_open`"), std::string::npos);

@@ -1,6 +1,6 @@
-// `jawsim sweep` end to end through the executable, on the rigid default jaw
-// (models/parametric_jaw/parametric_jaw_rigid.urdf, the model of scenarios/open.xml) with the
-// first 0.1 s of the opening: the collected table against the variants' own results, a
+// `jawsim sweep` end to end through the executable, on the rigid variant of the default jaw
+// (models/parametric_jaw/parametric_jaw_rigid.urdf, named by each sweep's <model>) with the
+// first 0.1 s of scenarios/open.xml: the collected table against the variants' own results, a
 // stronger opener opening wider, resuming, --jobs 2 against --jobs 1, a failing variant, and
 // bad sweep files and options that write nothing.
 
@@ -29,6 +29,7 @@ using jawsim::plugin::output::JsonValue;
     ::testing::AddGlobalTestEnvironment(new test::RemoveScratchFolder);
 
 const fs::path kSource = JAWSIM_SOURCE_DIR;
+const fs::path kRigidModel = kSource / "models/parametric_jaw/parametric_jaw_rigid.urdf";
 
 
 /// The three-variant sweep: the anterior digastrics' maximal force at 10, 40 (the model's own)
@@ -36,6 +37,7 @@ const fs::path kSource = JAWSIM_SOURCE_DIR;
 const std::string kDigastricSweep = R"(<?xml version="1.0"?>
 <sweep version="1" name="digastric">
   <scenario file=")" + (kSource / "scenarios/open.xml").string() + R"("/>
+  <model file=")" + kRigidModel.string() + R"("/>
   <time duration_s="0.1"/>
   <parameter name="digastric_N" values="10 40 160">
     <set path="robot/jawsim/muscle[@name='lad']" attribute="max_force_N"/>
@@ -101,7 +103,7 @@ TEST(SweepCli, RunsThreeVariantsAndCollectsTheFiguresOfTheirOwnResults) {
   const JsonValue table = jawsim::plugin::output::readJsonFile(out / "sweep.json");
   EXPECT_EQ(member(table, "name").asString(), "digastric");
   EXPECT_EQ(member(table, "reference").asString(), "digastric_N_40");
-  EXPECT_TRUE(member(table, "model_file").isNull());
+  EXPECT_EQ(member(table, "model_file").asString(), kRigidModel.lexically_normal().string());
   EXPECT_EQ(member(table, "scenario_file").asString(), (kSource / "scenarios/open.xml").lexically_normal().string());
   ASSERT_EQ(member(table, "parameters").items().size(), 1u);
   ASSERT_EQ(member(table, "figures").items().size(), 5u);
@@ -137,7 +139,7 @@ TEST(SweepCli, RunsThreeVariantsAndCollectsTheFiguresOfTheirOwnResults) {
     // The variant ran its own scenario: the base with the sweep's duration and the overrides last.
     const auto scenario = jawsim::plugin::scenario::readScenario(dir / "scenario.xml");
     EXPECT_EQ(scenario.duration_s, 0.1);
-    EXPECT_EQ(scenario.model_file, (kSource / "models/parametric_jaw/parametric_jaw_rigid.urdf").lexically_normal());
+    EXPECT_EQ(scenario.model_file, kRigidModel.lexically_normal());
     ASSERT_GE(scenario.overrides.size(), 2u);
     EXPECT_EQ(scenario.overrides.back().value, std::to_string(std::vector<int>({10, 40, 160})[v]));
     EXPECT_EQ(summaryNumber(dir, "simulated_time_s"), 0.1);
@@ -218,6 +220,7 @@ TEST(SweepCli, AFailingVariantIsAFailedRowWithItsReasonAndTheOthersComplete) {
   const fs::path sweep = test::writeText("failing.xml", R"(<?xml version="1.0"?>
 <sweep version="1" name="failing">
   <scenario file=")" + (kSource / "scenarios/open.xml").string() + R"("/>
+  <model file=")" + kRigidModel.string() + R"("/>
   <time duration_s="0.05"/>
   <variant name="bad">
     <override path="robot/jawsim/muscle[@name='lad']" attribute="max_force_N" value="abc"/>
@@ -235,7 +238,7 @@ TEST(SweepCli, AFailingVariantIsAFailedRowWithItsReasonAndTheOthersComplete) {
   EXPECT_NE(result.out.find("1 of 2 variants completed, 1 failed"), std::string::npos) << result.out;
   // The rigid model's summary has no disks: a warning naming the figure's line, an empty value.
   EXPECT_NE(result.err.find("jawsim: warning: figure disk_tets (" + sweep.string() +
-                            ":10 <figure>): summary.json has no 'disks.left.tets' (1 variant)"),
+                            ":11 <figure>): summary.json has no 'disks.left.tets' (1 variant)"),
             std::string::npos)
       << result.err;
 
@@ -259,7 +262,8 @@ TEST(SweepCli, AFailingVariantIsAFailedRowWithItsReasonAndTheOthersComplete) {
 
 TEST(SweepCli, BadSweepFilesAndOptionsAreInputErrorsThatWriteNothing) {
   const std::string head = "<?xml version=\"1.0\"?>\n<sweep version=\"1\" name=\"bad\">\n";
-  const std::string scenario = "  <scenario file=\"" + (kSource / "scenarios/open.xml").string() + "\"/>\n";
+  const std::string scenario = "  <scenario file=\"" + (kSource / "scenarios/open.xml").string() + "\"/>\n  <model file=\"" +
+                               kRigidModel.string() + "\"/>\n";
   const std::string set = "<set path=\"robot/jawsim/muscle[@name='lad']\" attribute=\"max_force_N\"/>";
   struct Case {
     const char* what;

@@ -50,8 +50,9 @@ enum class NewtonMode {
   /// The paper's and ArtiSynth's linearised backward Euler: one Newton update per step from
   /// (u_n, z_n, v_n) with a matrix formed afresh at that point; the step is accepted unless it
   /// meets a non-finite value or an inverted element. First order like the full method, and free
-  /// of the convergence trouble of Newton on the disks' unilateral contacts. In a model without
-  /// disks a few Newton corrections of u follow (the rigid contacts need them, see correctRigid).
+  /// of the convergence trouble of Newton on the disks' unilateral contacts. A few Newton
+  /// corrections of u follow (the rigid contacts need them, see correctRigid): always in a model
+  /// without disks, and with disks where the update missed a rigid contact (a large residual).
   kLinearized,
 };
 
@@ -159,9 +160,9 @@ class BackwardEulerStepper {
   /// ∂r_u/∂u at `it` (evaluated) by forward differences, the disk velocities held; with
   /// `with_border` each perturbed state also gives the disk block its border column ∂r_v/∂u_j.
   Eigen::MatrixXd calcRigidJacobian(double h, const Iterate& it, bool with_border);
-  /// After the linearised update of a model without disks: up to kMaxRigidCorrections Newton
-  /// updates of u, each kept only if it lowers the residual, ∂r_u/∂u formed afresh once when one
-  /// does not. Leaves trial_ realized at `it`; returns the updates kept.
+  /// After the linearised update: up to kMaxRigidCorrections Newton updates of u (the disks'
+  /// velocities held), each kept only if it lowers the residual, ∂r_u/∂u formed afresh once when
+  /// one does not. Leaves trial_ realized at `it`; returns the updates kept.
   int correctRigid(double h, Iterate* it);
   /// The Newton update (Δu, Δv) at `it` with the current matrix (Δz is diagonal, the caller's).
   void solveUpdate(const Iterate& it, Eigen::VectorXd* du, std::vector<Eigen::VectorXd>* dv);
