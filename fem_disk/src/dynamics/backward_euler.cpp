@@ -125,7 +125,7 @@ StepReport BackwardEulerIntegrator::step(double h, const std::vector<int>& fixed
         s.damping_stiffness = s.data.stiffness;
       } else if (iteration == 0) {
         const int inverted = calcCorotatedLinearStiffness(model, state->x + h * state->v, &s.damping_stiffness);
-        if (inverted >= 0) return inversionReport(inverted, "at the start of the step");
+        if (inverted >= 0) return inversionReport(inverted, "at the step's predictor");
       }
       const Eigen::VectorXd damping_force = s.damping_stiffness.selfadjointView<Eigen::Upper>() * v_new;
       residual += (h * beta) * damping_force;

@@ -115,7 +115,7 @@ class DiskBlock {
   const disk::DiskForces& disks_;
   std::vector<fem::FemData> fem_data_;          ///< [disks] scratch of calcFemState
   /// [disks] K_β of the damping βK_β v: the tangent held from the last matrix, or the corotated
-  /// stiffness at the step's start (fem::StiffnessDamping).
+  /// stiffness at the step's predictor (fem::StiffnessDamping).
   std::vector<fem::SparseMatrix> damping_stiffness_;
   std::vector<fem::SparseMatrix> matrix_;       ///< [disks] A
   std::vector<std::vector<int>> diagonal_;      ///< [disks][3N] value positions of A's diagonal
