@@ -141,8 +141,8 @@ TEST(ParametricJaw, ValidateAcceptsBothVariantsAndTheCommandNamesABadOption) {
 // The first 0.15 s of maximum opening (the condyles move some 4 mm forward and 3 mm down the
 // eminences) at h = 1 ms without a step cut: penetration below the layer thickness, the gap
 // non-decreasing, pressures finite, and each disk carried along with its condyle (its mean
-// displacement within 2.5 mm of the condyle's in every 50 ms frame). The whole opening does not
-// run yet: steps are cut from t = 0.2085 s (models/README.md).
+// displacement within 2.5 mm of the condyle's in every 50 ms frame). The whole opening runs too
+// (the README's main job, which .ci/run smoke-runs to completion; models/README.md).
 TEST(ParametricJaw, TheFirst150MsOfOpeningRunWithoutACutAndTheDisksStayInTheJoints) {
   jawsim::plugin::scenario::Scenario scenario =
       jawsim::plugin::scenario::readScenario(fs::path(JAWSIM_SOURCE_DIR) / "scenarios/open.xml");
