@@ -257,6 +257,8 @@ bool BackwardEulerStepper::tryLinearizedStep(double h) {
   const bool correct =
       !rigid_frozen_ && (!disk_block_ || current.r_u.lpNorm<Eigen::Infinity>() > kDiskModelCorrectionResidual);
   if (disk_block_ && correct) {
+    // Formed afresh at the update, not taken from the predictor's matrix: that one lacks the
+    // contact the update missed, so its first correction would be refused and redone anyway.
     jacobian_lu_.compute(calcRigidJacobian(h, current, false));
     ++stats_.jacobian_updates;
   }
