@@ -25,6 +25,9 @@
 //   newton_per_step, jacobians, factorizations_per_step, realizations_per_step
 //                      Newton iterations, finite-difference Jacobians (total), CHOLMOD
 //                      factorisations of the disk blocks, Simbody realizations
+//   gmres_per_step, gmres_iterations_mean
+//                      Newton updates solved by GMRES on an earlier matrix's factorisation, and
+//                      its iterations per such solve (integrate/disk_block.h)
 //   assembly_ms, contact_ms, factorization_ms, solve_ms, rigid_ms
 //                      per step, the wall time of each part (solver_time_breakdown_s / steps):
 //                      disk material force and tangent; contacts and ligaments; factorisations
@@ -105,6 +108,9 @@ void BM_OpeningDisks(benchmark::State& state) {
   state.counters["newton_per_step"] = numberOf(&summary, "newton_iterations_total") * per_step;
   state.counters["jacobians"] = numberOf(&summary, "jacobian_updates");
   state.counters["factorizations_per_step"] = numberOf(&summary, "factorizations") * per_step;
+  state.counters["gmres_per_step"] = numberOf(&summary, "gmres_solves") * per_step;
+  const double gmres_solves = numberOf(&summary, "gmres_solves");
+  state.counters["gmres_iterations_mean"] = gmres_solves > 0 ? numberOf(&summary, "gmres_iterations") / gmres_solves : 0;
   state.counters["realizations_per_step"] = numberOf(&summary, "realizations") * per_step;
   double parts_s = 0;
   for (const char* part : {"assembly", "contact", "factorization", "solve", "rigid"}) {

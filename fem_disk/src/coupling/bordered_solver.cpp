@@ -50,13 +50,7 @@ void BorderedSolver::setBorders(const std::vector<Eigen::MatrixXd>& B, const std
   for (int i = 0; i < num_blocks; ++i) {
     Block& b = blocks_[static_cast<size_t>(i)];
     JAWSIM_ASSERT(b.factorized && B[i].rows() == b.n && B[i].cols() == m && E[i].rows() == m && E[i].cols() == b.n);
-    b.Z.resize(b.n, m);
-    Eigen::VectorXd column, solution;
-    for (Eigen::Index j = 0; j < m; ++j) {
-      column = B[i].col(j);
-      b.cholmod->solve(column, &solution);
-      b.Z.col(j) = solution;
-    }
+    b.cholmod->solve(B[i], &b.Z);  // all m columns in one pass through the factor
     b.E = E[i];
   }
   for (size_t i = 0; i < blocks_.size(); ++i) {
@@ -99,11 +93,15 @@ void BorderedSolver::solve(const std::vector<Eigen::VectorXd>& f, const Eigen::V
                            std::vector<Eigen::VectorXd>* x, Eigen::VectorXd* y) {
   JAWSIM_ASSERT(bordered_ && f.size() == blocks_.size() && g.size() == C_size_);
   x->resize(blocks_.size());
-  Eigen::VectorXd reduced = g;
-  for (size_t i = 0; i < blocks_.size(); ++i) {
+  const int num_blocks = numBlocks();
+#pragma omp parallel for num_threads(2) schedule(static, 1) if (num_blocks > 1)
+  for (int i = 0; i < num_blocks; ++i) {
     JAWSIM_ASSERT(f[i].size() == blocks_[i].n);
     blocks_[i].cholmod->solve(f[i], &(*x)[i]);
-    if (C_size_ > 0) reduced.noalias() -= blocks_[i].E * (*x)[i];
+  }
+  Eigen::VectorXd reduced = g;
+  if (C_size_ > 0) {
+    for (size_t i = 0; i < blocks_.size(); ++i) reduced.noalias() -= blocks_[i].E * (*x)[i];
   }
   if (C_size_ == 0) {
     y->resize(0);

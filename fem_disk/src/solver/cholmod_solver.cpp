@@ -55,6 +55,10 @@ struct CholmodSolver::Impl {
   cholmod_dense* solution = nullptr;
   cholmod_dense* workspace_y = nullptr;
   cholmod_dense* workspace_e = nullptr;
+  // The many-column solve keeps its own buffers: cholmod_solve2 reallocates one whose shape changes.
+  cholmod_dense* block_solution = nullptr;
+  cholmod_dense* block_workspace_y = nullptr;
+  cholmod_dense* block_workspace_e = nullptr;
   int failed_column = -1;
 
   Impl() {
@@ -69,6 +73,9 @@ struct CholmodSolver::Impl {
     cholmod_free_dense(&solution, &common);
     cholmod_free_dense(&workspace_y, &common);
     cholmod_free_dense(&workspace_e, &common);
+    cholmod_free_dense(&block_solution, &common);
+    cholmod_free_dense(&block_workspace_y, &common);
+    cholmod_free_dense(&block_workspace_e, &common);
     cholmod_free_factor(&factor, &common);
     cholmod_finish(&common);
   }
@@ -90,6 +97,19 @@ struct CholmodSolver::Impl {
     A.sorted = 1;
     A.packed = 1;
     return A;
+  }
+
+  // A non-owning CHOLMOD view of a column-major dense matrix.
+  static cholmod_dense view(const double* values, Eigen::Index rows, Eigen::Index cols) {
+    cholmod_dense B{};
+    B.nrow = static_cast<size_t>(rows);
+    B.ncol = static_cast<size_t>(cols);
+    B.nzmax = B.nrow * B.ncol;
+    B.d = B.nrow;
+    B.x = const_cast<double*>(values);
+    B.xtype = CHOLMOD_REAL;
+    B.dtype = CHOLMOD_DOUBLE;
+    return B;
   }
 };
 
@@ -128,20 +148,28 @@ bool CholmodSolver::factorize(const SparseMatrix& upper) {
 void CholmodSolver::solve(const Eigen::VectorXd& b, Eigen::VectorXd* x) {
   JAWSIM_ASSERT(impl_->factor != nullptr && impl_->failed_column < 0);
   JAWSIM_ASSERT(static_cast<size_t>(b.size()) == impl_->factor->n);
-  cholmod_dense B{};
-  B.nrow = static_cast<size_t>(b.size());
-  B.ncol = 1;
-  B.nzmax = B.nrow;
-  B.d = B.nrow;
-  B.x = const_cast<double*>(b.data());
-  B.xtype = CHOLMOD_REAL;
-  B.dtype = CHOLMOD_DOUBLE;
+  cholmod_dense B = Impl::view(b.data(), b.size(), 1);
   // solve2 reuses the solution and workspace buffers between calls (no allocation per solve).
   const SerialOpenMpScope serial;
   const int ok = cholmod_solve2(CHOLMOD_A, impl_->factor, &B, nullptr, &impl_->solution, nullptr,
                                 &impl_->workspace_y, &impl_->workspace_e, &impl_->common);
   if (!ok) throw std::runtime_error("CHOLMOD solve failed (status " + std::to_string(impl_->common.status) + ")");
   *x = Eigen::Map<const Eigen::VectorXd>(static_cast<const double*>(impl_->solution->x), b.size());
+}
+
+void CholmodSolver::solve(const Eigen::MatrixXd& b, Eigen::MatrixXd* x) {
+  JAWSIM_ASSERT(impl_->factor != nullptr && impl_->failed_column < 0);
+  JAWSIM_ASSERT(static_cast<size_t>(b.rows()) == impl_->factor->n);
+  if (b.cols() == 0) {
+    x->resize(b.rows(), 0);
+    return;
+  }
+  cholmod_dense B = Impl::view(b.data(), b.rows(), b.cols());
+  const SerialOpenMpScope serial;
+  const int ok = cholmod_solve2(CHOLMOD_A, impl_->factor, &B, nullptr, &impl_->block_solution, nullptr,
+                                &impl_->block_workspace_y, &impl_->block_workspace_e, &impl_->common);
+  if (!ok) throw std::runtime_error("CHOLMOD solve failed (status " + std::to_string(impl_->common.status) + ")");
+  *x = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(impl_->block_solution->x), b.rows(), b.cols());
 }
 
 bool CholmodSolver::isAnalyzed() const { return impl_->factor != nullptr; }

@@ -43,7 +43,7 @@ BackwardEulerStepper::BackwardEulerStepper(const SimTK::MultibodySystem& system,
     : system_(system), settings_(settings) {
   JAWSIM_ASSERT(settings.step_s > 0 && settings.min_step_s > 0 && settings.max_iterations > 0);
   if (disks != nullptr && disks->getDiskSet().numDisks() > 0) {
-    disk_block_ = std::make_unique<internal::DiskBlock>(system, *disks);
+    disk_block_ = std::make_unique<internal::DiskBlock>(system, *disks, settings.reuse_factorization);
   }
 }
 
@@ -153,12 +153,17 @@ Eigen::MatrixXd BackwardEulerStepper::calcRigidJacobian(double h, const Iterate&
   return jacobian;
 }
 
-void BackwardEulerStepper::solveUpdate(const Iterate& it, Eigen::VectorXd* du, std::vector<Eigen::VectorXd>* dv) {
-  if (disk_block_) {
-    disk_block_->solve(it.r_v, it.r_u, dv, du);
-  } else {
+bool BackwardEulerStepper::solveUpdate(const Iterate& it, Eigen::VectorXd* du, std::vector<Eigen::VectorXd>* dv) {
+  if (!disk_block_) {
     *du = -jacobian_lu_.solve(it.r_u);
+    return true;
   }
+  const bool solved = disk_block_->solve(it.r_v, it.r_u, dv, du);
+  stats_.factorizations = disk_block_->getFactorizations();
+  stats_.gmres_solves = disk_block_->getGmresSolves();
+  stats_.gmres_iterations = disk_block_->getGmresIterations();
+  if (!solved) last_failure_ = "the coupled Newton matrix is not positive definite or singular";
+  return solved;
 }
 
 void BackwardEulerStepper::noteInversion() {
@@ -236,7 +241,7 @@ bool BackwardEulerStepper::tryLinearizedStep(double h) {
   ++stats_.newton_iterations;
   Eigen::VectorXd du;
   std::vector<Eigen::VectorXd> dv;
-  solveUpdate(current, &du, &dv);
+  if (!solveUpdate(current, &du, &dv)) return false;
   for (int i = 0; i < nu; ++i) current.u[i] += du[i];
   for (int i = 0; i < nz; ++i) current.z[i] -= current.r_z[i] / z_diagonal_[i];
   for (int d = 0; d < num_disks; ++d) current.v[d] += dv[d];
@@ -326,7 +331,7 @@ bool BackwardEulerStepper::tryNewton(double h) {
   std::vector<Eigen::VectorXd> dv;
   for (int iteration = 1; iteration <= settings_.max_iterations; ++iteration) {
     ++stats_.newton_iterations;
-    solveUpdate(current, &du, &dv);
+    if (!solveUpdate(current, &du, &dv)) return false;
     Eigen::VectorXd dz(nz);
     for (int i = 0; i < nz; ++i) dz[i] = -current.r_z[i] / z_diagonal_[i];
     const double max_du = du.lpNorm<Eigen::Infinity>();

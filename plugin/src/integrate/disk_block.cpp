@@ -27,8 +27,11 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
 
 }  // namespace
 
-DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks)
-    : system_(system), disks_(disks), solver_(std::max(1, disks.getDiskSet().numDisks())) {
+DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks, bool reuse_factorization)
+    : system_(system),
+      disks_(disks),
+      reuse_factorization_(reuse_factorization),
+      solver_(std::max(1, disks.getDiskSet().numDisks())) {
   for (const disk::DiskBody& body : disks.getDiskSet().getDisks()) {
     const fem::FemModel& fem = *body.fem;
     fem_data_.emplace_back(fem);
@@ -151,6 +154,7 @@ std::string DiskBlock::describeInversion() const {
 
 void DiskBlock::beginMatrix(const SimTK::State& trial, double h, bool anticipate_contacts) {
   const disk::DiskEvaluation& evaluation = disks_.getEvaluation(trial);
+  matrix_h_ = h;
   const int nu = trial.getNU();
   for (int d = 0; d < numDisks(); ++d) {
     const disk::DiskBody& body = disks_.getDiskSet().getDisks()[d];
@@ -310,31 +314,71 @@ void DiskBlock::clearBorder() {
 }
 
 bool DiskBlock::endMatrix(const Eigen::MatrixXd& C) {
+  rigid_block_ = C;
+  matrix_solved_ = false;
+  if (reuse_factorization_ && factor_usable_ && factor_h_ == matrix_h_ && !refactor_requested_) {
+    factor_current_ = false;  // solve preconditions with the factorisation kept
+    return true;
+  }
+  return factorizeMatrix();
+}
+
+bool DiskBlock::factorizeMatrix() {
   const Clock::time_point start = Clock::now();
   std::vector<const fem::SparseMatrix*> blocks;
   for (const fem::SparseMatrix& A : matrix_) blocks.push_back(&A);
   factorizations_ += numDisks();
+  factor_usable_ = factor_current_ = false;
   if (!solver_.factorizeBlocks(blocks)) {
     times_.factorization_s += secondsSince(start);
     return false;
   }
   bool ok = true;
   try {
-    solver_.setBorders(border_B_, border_E_, C);
+    solver_.setBorders(border_B_, border_E_, rigid_block_);
   } catch (const std::runtime_error&) {
     ok = false;
   }
   times_.factorization_s += secondsSince(start);
+  factor_usable_ = factor_current_ = ok;
+  factor_h_ = matrix_h_;
+  refactor_requested_ = false;
   return ok;
 }
 
-void DiskBlock::solve(const std::vector<Eigen::VectorXd>& r_v, const Eigen::VectorXd& r_u,
+bool DiskBlock::solve(const std::vector<Eigen::VectorXd>& r_v, const Eigen::VectorXd& r_u,
                       std::vector<Eigen::VectorXd>* dv, Eigen::VectorXd* du) {
-  const Clock::time_point start = Clock::now();
   std::vector<Eigen::VectorXd> f(r_v.size());
   for (size_t d = 0; d < r_v.size(); ++d) f[d] = -r_v[d];
+  // A matrix solved a second time (a modified Newton keeping it) is worth its factorisation.
+  if (!factor_current_ && matrix_solved_ && !factorizeMatrix()) return false;
+  matrix_solved_ = true;
+  if (!factor_current_) {
+    Clock::time_point start = Clock::now();
+    fem::BorderedMatrix K;
+    for (int d = 0; d < numDisks(); ++d) {
+      K.A_upper.push_back(&matrix_[d]);
+      K.B.push_back(&border_B_[d]);
+      K.E.push_back(&border_E_[d]);
+    }
+    K.C = &rigid_block_;
+    fem::BorderedGmresOptions options;
+    options.relative_tolerance = kGmresTolerance;
+    options.max_iterations = kGmresMaxIterations;
+    const fem::BorderedGmresReport report = fem::solveBorderedByGmres(K, solver_, f, -r_u, dv, du, options);
+    ++gmres_solves_;
+    gmres_iterations_ += report.iterations;
+    times_.solve_s += secondsSince(start);
+    if (report.converged) {
+      refactor_requested_ = report.iterations > kRefactorAfterIterations;
+      return true;
+    }
+    if (!factorizeMatrix()) return false;
+  }
+  const Clock::time_point start = Clock::now();
   solver_.solve(f, -r_u, dv, du);
   times_.solve_s += secondsSince(start);
+  return true;
 }
 
 }  // namespace jawsim::plugin::integrate::internal

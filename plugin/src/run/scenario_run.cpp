@@ -202,6 +202,8 @@ class BackwardEulerAdvancer final : public Advancer {
           .set("solve_s", stats.solve_s)
           .set("rigid_s", stats.rigid_s);
       summary->set("factorizations", stats.factorizations)
+          .set("gmres_solves", stats.gmres_solves)
+          .set("gmres_iterations", stats.gmres_iterations)
           .set("contact_nodes_max", static_cast<long long>(stats.max_contact_nodes))
           .set("contact_nodes_mean",
                stats.steps > 0 ? static_cast<double>(stats.contact_nodes) / static_cast<double>(stats.steps) : 0.0)

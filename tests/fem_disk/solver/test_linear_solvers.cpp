@@ -59,6 +59,29 @@ TEST(CholmodSolver, SolvesAndRefactorisesWithTheSameAnalysis) {
   EXPECT_LT((x - expected).norm(), 1e-12 * expected.norm());
 }
 
+TEST(CholmodSolver, SolvesManyColumnsAtOnceLikeOneByOne) {
+  const SparseMatrix A = gridMatrix(8, 0.5);
+  CholmodSolver solver;
+  solver.analyzePattern(A);
+  ASSERT_TRUE(solver.factorize(A));
+  Eigen::MatrixXd B(A.rows(), 5);
+  for (int j = 0; j < B.cols(); ++j) B.col(j) = randomVector(A.rows(), 10 + j);
+  Eigen::MatrixXd X;
+  solver.solve(B, &X);
+  ASSERT_EQ(X.rows(), B.rows());
+  ASSERT_EQ(X.cols(), B.cols());
+  const Eigen::MatrixXd dense = Eigen::MatrixXd(SparseMatrix(A.selfadjointView<Eigen::Upper>()));
+  EXPECT_LT((dense * X - B).norm(), 1e-12 * B.norm());
+  // Interleaved with single solves (separate buffers), and again with fewer columns.
+  Eigen::VectorXd x;
+  solver.solve(Eigen::VectorXd(B.col(3)), &x);
+  EXPECT_LT((x - X.col(3)).norm(), 1e-13 * x.norm());
+  solver.solve(Eigen::MatrixXd(B.leftCols(2)), &X);
+  EXPECT_LT((dense * X - B.leftCols(2)).norm(), 1e-12 * B.norm());
+  solver.solve(Eigen::MatrixXd(A.rows(), 0), &X);
+  EXPECT_EQ(X.cols(), 0);
+}
+
 TEST(CholmodSolver, ReportsANonPositiveDefiniteMatrix) {
   const SparseMatrix A = gridMatrix(5, -2.7);  // spectrum spans zero: indefinite
   CholmodSolver solver;

@@ -14,13 +14,14 @@
 /// from finite differences are not symmetric, so E is free), and C (m × m) is the dense rigid
 /// block, which need not be symmetric or definite. By block elimination (Schur complement):
 ///
-///   Z_i = A_i⁻¹ B_i   (m solves per block),   S = C − Σ E_i Z_i   (m × m, dense LU),
+///   Z_i = A_i⁻¹ B_i   (one m-column solve per block),   S = C − Σ E_i Z_i   (m × m, dense LU),
 ///   x⁰_i = A_i⁻¹ f_i,   y = S⁻¹ (g − Σ E_i x⁰_i),   x_i = x⁰_i − Z_i y.
 ///
 /// The system is nonsingular iff S is (given every A_i SPD). The cost per new matrix is one
-/// numeric factorisation per block and m solves each; each right-hand side then costs one solve
-/// per block — so a modified Newton that keeps the matrix reuses everything. The blocks are
-/// independent, so their factorisations could run in parallel.
+/// numeric factorisation per block and an m-column solve each; each right-hand side then costs one
+/// solve per block — so a modified Newton that keeps the matrix reuses everything, and a stale
+/// factorisation preconditions a Krylov solve with a newer matrix (bordered_gmres.h). The blocks
+/// are independent: their factorisations and solves run on up to two threads.
 
 #include <vector>
 
@@ -70,7 +71,7 @@ class BorderedSolver {
                  const Eigen::Ref<const Eigen::MatrixXd>& C);
 
   /// Solves the bordered system for one right-hand side (f_i: n_i per block, g: m) with the
-  /// current factors and border.
+  /// current factors and border (the blocks' solves on up to two threads).
   void solve(const std::vector<Eigen::VectorXd>& f, const Eigen::VectorXd& g, std::vector<Eigen::VectorXd>* x,
              Eigen::VectorXd* y);
   /// One block.

@@ -27,6 +27,9 @@ class CholmodSolver {
   bool factorize(const SparseMatrix& upper);
   /// x = A⁻¹ b with the last successful factorisation (a precondition, checked).
   void solve(const Eigen::VectorXd& b, Eigen::VectorXd* x);
+  /// X = A⁻¹ B for every column of B at once: one pass through the factor (the supernodal solve
+  /// then runs on BLAS-3 blocks), cheaper than a solve per column.
+  void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X);
 
   /// Whether `analyzePattern` has run.
   bool isAnalyzed() const;

@@ -70,6 +70,9 @@ struct BackwardEulerSettings {
   /// direction a force error of 1e-4 N leaves its position uncertain by micrometres that no
   /// tolerance on the update could, or need, resolve. (The joint loads are 1–100 N per node.)
   double disk_force_tolerance_n = 1e-4;
+  /// Disks: keep a factorisation of the coupled matrix across steps and solve newer matrices by
+  /// GMRES preconditioned with it (integrate/disk_block.h); false factorises every matrix.
+  bool reuse_factorization = true;
 };
 
 struct BackwardEulerStats {
@@ -80,6 +83,10 @@ struct BackwardEulerStats {
   long long realizations = 0;        ///< realize(Acceleration) calls
   // With disks:
   long long factorizations = 0;      ///< CHOLMOD factorisations of the disk blocks
+  /// Newton updates solved by GMRES preconditioned with an earlier matrix's factorisation, and
+  /// their GMRES iterations in all (integrate/disk_block.h).
+  long long gmres_solves = 0;
+  long long gmres_iterations = 0;
   long long contact_nodes = 0;       ///< penetrating disk nodes, summed over the accepted steps
   int max_contact_nodes = 0;         ///< the most in one accepted step
   /// Over the stepper's realizations of its trial state (each a fresh DiskForces evaluation):
@@ -164,8 +171,9 @@ class BackwardEulerStepper {
   /// velocities held), each kept only if it lowers the residual, ∂r_u/∂u formed afresh once when
   /// one does not. Leaves trial_ realized at `it`; returns the updates kept.
   int correctRigid(double h, Iterate* it);
-  /// The Newton update (Δu, Δv) at `it` with the current matrix (Δz is diagonal, the caller's).
-  void solveUpdate(const Iterate& it, Eigen::VectorXd* du, std::vector<Eigen::VectorXd>* dv);
+  /// The Newton update (Δu, Δv) at `it` with the current matrix (Δz is diagonal, the caller's);
+  /// false (last_failure_ says why) when the disk block's matrix could not be factorised.
+  bool solveUpdate(const Iterate& it, Eigen::VectorXd* du, std::vector<Eigen::VectorXd>* dv);
   /// Makes the last disk inversion, if any, the failure message.
   void noteInversion();
 

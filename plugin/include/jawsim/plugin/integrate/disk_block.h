@@ -25,6 +25,7 @@
 #include <Simbody.h>
 
 #include "jawsim/fem_disk/assembly/fem_assembly.h"
+#include "jawsim/fem_disk/coupling/bordered_gmres.h"
 #include "jawsim/fem_disk/coupling/bordered_solver.h"
 #include "jawsim/plugin/disk/disk_forces.h"
 
@@ -37,7 +38,7 @@ struct DiskBlockTimes {
   double assembly_s = 0;       ///< material force and tangent (calcFemState)
   double contact_s = 0;        ///< contacts and ligaments (DiskForces evaluations)
   double factorization_s = 0;  ///< CHOLMOD factorisations and the border (A⁻¹B, S)
-  double solve_s = 0;          ///< bordered solves
+  double solve_s = 0;          ///< bordered solves, direct or by GMRES
   /// Counted at each evaluateContacts (the stepper calls it once per fresh trial state):
   long long contact_pairs_computed = 0;  ///< disk–layer contacts computed
   long long contact_pairs_kept = 0;      ///< ... kept from the previous evaluation (inputs unchanged)
@@ -53,7 +54,8 @@ class DiskBlock {
   /// predicted stiffness of a node that stays clear slows its convergence.
   static constexpr double kAnticipatedContactFraction = 0.25;
 
-  DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks);
+  /// Without `reuse_factorization` every matrix is factorised and solved directly.
+  DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks, bool reuse_factorization = true);
 
   int numDisks() const { return static_cast<int>(fem_data_.size()); }
   /// At the start of a step h from `state_n`: the corotated damping stiffness K_β of the disks
@@ -83,12 +85,27 @@ class DiskBlock {
   void setBorderColumn(const SimTK::State& perturbed, int j, double du, double h);
   /// Zeroes B and E (the rigid unknowns held fixed).
   void clearBorder();
-  /// Factorises every A and forms the Schur complement with the rigid block C = ∂r_u/∂u; false
-  /// when an A is not positive definite or S is singular.
+  /// Completes the matrix with the rigid block C = ∂r_u/∂u. The factorisation of an earlier
+  /// matrix with the same h is kept as the preconditioner of solve's GMRES unless the last solve
+  /// needed more than kRefactorAfterIterations; otherwise every A is factorised and the Schur
+  /// complement formed. False when an A is not positive definite or S is singular.
   bool endMatrix(const Eigen::MatrixXd& C);
-  /// The Newton update: solves [A B; E C] (dv, du) = −(r_v, r_u).
-  void solve(const std::vector<Eigen::VectorXd>& r_v, const Eigen::VectorXd& r_u, std::vector<Eigen::VectorXd>* dv,
+  /// The Newton update: solves [A B; E C] (dv, du) = −(r_v, r_u), directly with a factorisation
+  /// of this matrix, or by GMRES preconditioned with an earlier one (to kGmresTolerance; one that
+  /// does not converge in kGmresMaxIterations is redone directly after a factorisation). GMRES
+  /// serves a matrix's first solve only: one that is solved again (a full Newton keeping its
+  /// matrix) is factorised. False when a factorisation fails (as endMatrix).
+  bool solve(const std::vector<Eigen::VectorXd>& r_v, const Eigen::VectorXd& r_u, std::vector<Eigen::VectorXd>* dv,
              Eigen::VectorXd* du);
+
+  /// GMRES's tolerance on the preconditioned residual, relative (fem::BorderedGmresOptions): the
+  /// update is then the direct solve's to about this fraction.
+  static constexpr double kGmresTolerance = 1e-6;
+  static constexpr int kGmresMaxIterations = 12;
+  /// A solve that took more GMRES iterations than this has the next matrix factorised: the
+  /// factorisation and its border cost about as much as this many iterations (measured on the
+  /// anatomical disks, models/README.md).
+  static constexpr int kRefactorAfterIterations = 8;
 
   /// The disk and element of the last residual's first inverted element, or −1.
   int getInvertedDisk() const { return inverted_disk_; }
@@ -98,6 +115,9 @@ class DiskBlock {
   /// Penetrating contact nodes at the last evaluated trial, over all contacts.
   int getContactCount() const { return contact_count_; }
   long long getFactorizations() const { return factorizations_; }
+  /// Solves done by GMRES, and their iterations, in all.
+  long long getGmresSolves() const { return gmres_solves_; }
+  long long getGmresIterations() const { return gmres_iterations_; }
   const DiskBlockTimes& getTimes() const { return times_; }
   /// The blocks of the last matrix (for diagnostics and tests): A (upper triangle), B, E.
   const fem::SparseMatrix& getMatrixA(int disk) const { return matrix_[disk]; }
@@ -110,9 +130,12 @@ class DiskBlock {
   void addLigamentBlocks(int disk, const disk::DiskEvaluation& evaluation, double h);
   void addBodyCoupling(const SimTK::State& trial, int body, int disk, const Eigen::MatrixXd& wrench_jacobian,
                        double h);
+  /// Factorises the current matrix into solver_ (its border included); false as endMatrix.
+  bool factorizeMatrix();
 
   const SimTK::MultibodySystem& system_;
   const disk::DiskForces& disks_;
+  const bool reuse_factorization_;
   std::vector<fem::FemData> fem_data_;          ///< [disks] scratch of calcFemState
   /// [disks] K_β of the damping βK_β v: the tangent held from the last matrix, or the corotated
   /// stiffness at the step's predictor (fem::StiffnessDamping).
@@ -122,10 +145,17 @@ class DiskBlock {
   std::vector<Eigen::MatrixXd> border_B_;       ///< [disks] 3N × nu
   std::vector<Eigen::MatrixXd> border_E_;       ///< [disks] nu × 3N
   std::vector<Eigen::VectorXd> base_force_;     ///< [disks] f_ext at the iterate
+  Eigen::MatrixXd rigid_block_;                 ///< C of the current matrix
+  double matrix_h_ = 0;                         ///< h of the current matrix
+  /// The factorisation in solver_: whether there is one, of which h, whether it is the current
+  /// matrix's (else the preconditioner), and whether the next matrix must be factorised.
+  bool factor_usable_ = false, factor_current_ = false, refactor_requested_ = false;
+  bool matrix_solved_ = false;  ///< whether solve has used the current matrix
+  double factor_h_ = 0;
   fem::BorderedSolver solver_;
   int inverted_disk_ = -1, inverted_element_ = -1;
   int contact_count_ = 0;
-  long long factorizations_ = 0;
+  long long factorizations_ = 0, gmres_solves_ = 0, gmres_iterations_ = 0;
   DiskBlockTimes times_;
 };
 
