@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <exception>
+
+#include <Eigen/Geometry>
 #include <utility>
 
 #if JAWSIM_HAVE_OPENMP
@@ -41,7 +43,15 @@ class DiskForcesImpl : public SimTK::Force::Custom::Implementation {
       velocities_[d] = state.allocateDiscreteVariable(
           forces_, Stage::Velocity, new Value<Eigen::VectorXd>(Eigen::VectorXd::Zero(fem.numDofs())));
     }
+    linearized_ = state.allocateDiscreteVariable(forces_, Stage::Velocity, new Value<bool>(false));
     evaluation_ = state.allocateLazyCacheEntry(forces_, Stage::Velocity, new Value<DiskEvaluation>());
+  }
+
+  bool isLinearized(const State& state) const {
+    return Value<bool>::downcast(state.getDiscreteVariable(forces_, linearized_)).get();
+  }
+  void setLinearized(State& state, bool on) const {
+    Value<bool>::updDowncast(state.updDiscreteVariable(forces_, linearized_)).upd() = on;
   }
 
   const Eigen::VectorXd& getPositions(const State& state, int disk) const {
@@ -105,7 +115,107 @@ class DiskForcesImpl : public SimTK::Force::Custom::Implementation {
     return disk;
   }
 
+  // Whether `evaluation` (the cache entry's last value) holds a full evaluation at the nodes of
+  // `state`, with every contact and ligament (a linearised evaluation keeps the full one's data
+  // and inputs, so the columns of one Jacobian all expand the same one).
+  bool canLinearize(const State& state, const DiskEvaluation& evaluation) const {
+    const auto& disks = disks_->getDisks();
+    if (evaluation.input_x.size() != disks.size() ||
+        evaluation.input_pose.size() != disks_->getContacts().size() ||
+        evaluation.input_ligament_pose.size() != disks_->getLigaments().size()) {
+      return false;
+    }
+    for (size_t d = 0; d < disks.size(); ++d) {
+      const Eigen::VectorXd& x = getPositions(state, static_cast<int>(d));
+      if (evaluation.input_x[d].size() != x.size() || evaluation.input_x[d] != x ||
+          evaluation.input_v[d] != getVelocities(state, static_cast<int>(d))) {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // (δX, δV) of a body since `pose0`, `twist0`: translation-first (δp, δθ; v_p, ω) for the
+  // contacts' Jacobians, rotation-first for the ligaments'.
+  static Eigen::Matrix<double, 6, 1> calcDisplacement(const fem::RigidPose& pose, const fem::RigidPose& pose0,
+                                                      bool rotation_first) {
+    const Eigen::AngleAxisd turn(Eigen::Matrix3d(pose.rotation * pose0.rotation.transpose()));
+    const Eigen::Vector3d dtheta = turn.angle() * turn.axis();
+    const Eigen::Vector3d dp = pose.translation - pose0.translation;
+    Eigen::Matrix<double, 6, 1> d;
+    if (rotation_first) {
+      d << dtheta, dp;
+    } else {
+      d << dp, dtheta;
+    }
+    return d;
+  }
+  static Eigen::Matrix<double, 6, 1> calcTwistChange(const fem::RigidTwist& twist, const fem::RigidTwist& twist0,
+                                                     bool rotation_first) {
+    Eigen::Matrix<double, 6, 1> d;
+    if (rotation_first) {
+      d << twist.angular - twist0.angular, twist.linear - twist0.linear;
+    } else {
+      d << twist.linear - twist0.linear, twist.angular - twist0.angular;
+    }
+    return d;
+  }
+
+  // The first-order expansion of the full evaluation in `evaluation` to the bodies' motion in
+  // `state` (setLinearized): node forces and body wrenches only; everything else stays.
+  void evaluateLinearized(const State& state, DiskEvaluation* evaluation) const {
+    const auto& disks = disks_->getDisks();
+    const auto& contacts = disks_->getContacts();
+    const auto& ligaments = disks_->getLigaments();
+    for (size_t d = 0; d < disks.size(); ++d) evaluation->node_force_N[d].setZero(disks[d].fem->numDofs());
+    for (size_t c = 0; c < contacts.size(); ++c) {
+      const DiskContactPair& pair = contacts[c];
+      const DiskBody& disk = disks[pair.disk];
+      const fem::EfContactData& data = evaluation->contacts[c];
+      const Eigen::Matrix<double, 6, 1> dX = calcDisplacement(getPose(state, pair.body), evaluation->input_pose[c], false);
+      const Eigen::Matrix<double, 6, 1> dV = calcTwistChange(getTwist(state, pair.body), evaluation->input_twist[c], false);
+      Eigen::VectorXd& node_force = evaluation->node_force_N[pair.disk];
+      for (size_t k = 0; k < disk.surface_to_node.size(); ++k) {
+        if (!data.in_contact[k]) continue;
+        const Eigen::Map<const Eigen::Matrix<double, 3, 6>> stiffness(&data.node_body_stiffness[18 * k]);
+        const Eigen::Map<const Eigen::Matrix<double, 3, 6>> damping(&data.node_body_damping[18 * k]);
+        node_force.segment<3>(3 * disk.surface_to_node[k]) +=
+            Eigen::Map<const Eigen::Vector3d>(&data.force[3 * k]) + stiffness * dX + damping * dV;
+      }
+      Eigen::Matrix<double, 6, 1> wrench;  // (F, M)
+      wrench << data.body_force, data.body_moment;
+      wrench += data.body_stiffness * dX + data.body_damping * dV;
+      evaluation->contact_body_force_G[c] = SimTK::SpatialVec(toVec3(wrench.tail<3>()), toVec3(wrench.head<3>()));
+    }
+    for (size_t l = 0; l < ligaments.size(); ++l) {
+      const DiskLigamentPair& pair = ligaments[l];
+      const fem::NodeLigamentData& data = evaluation->ligaments[l];
+      Eigen::VectorXd node_forces = data.node_forces;
+      fem::Vector6d spatial = data.body_spatial_force;  // (M, F)
+      if (pair.ligament.anchor_frame == fem::LigamentAnchorFrame::kBody) {
+        const Eigen::Matrix<double, 6, 1> dX =
+            calcDisplacement(getPose(state, pair.body), evaluation->input_ligament_pose[l], true);
+        const Eigen::Matrix<double, 6, 1> dV =
+            calcTwistChange(getTwist(state, pair.body), evaluation->input_ligament_twist[l], true);
+        node_forces += data.node_body_jacobian * dX + data.node_body_damping * dV;
+        spatial += data.body_body_jacobian * dX + data.body_body_damping * dV;
+      }
+      const std::vector<int>& nodes = pair.ligament.attachment.getNodes();
+      for (size_t j = 0; j < nodes.size(); ++j) {
+        evaluation->node_force_N[pair.disk].segment<3>(3 * nodes[j]) += node_forces.segment<3>(3 * j);
+      }
+      evaluation->ligament_body_force_G[l] = SimTK::SpatialVec(toVec3(spatial.head<3>()), toVec3(spatial.tail<3>()));
+    }
+    evaluation->contact_reused.assign(contacts.size(), false);
+    evaluation->linearized = true;
+  }
+
   void evaluate(const State& state, DiskEvaluation* evaluation) const {
+    if (isLinearized(state) && canLinearize(state, *evaluation)) {
+      evaluateLinearized(state, evaluation);
+      return;
+    }
+    evaluation->linearized = false;
     const auto& disks = disks_->getDisks();
     const auto& contacts = disks_->getContacts();
     const auto& ligaments = disks_->getLigaments();
@@ -196,10 +306,14 @@ class DiskForcesImpl : public SimTK::Force::Custom::Implementation {
       evaluation->contact_body_force_G[c] = SimTK::SpatialVec(toVec3(data.body_moment), toVec3(data.body_force));
     }
     fem::NodeLigamentOptions options;
+    evaluation->input_ligament_pose.resize(ligaments.size());
+    evaluation->input_ligament_twist.resize(ligaments.size());
     for (size_t l = 0; l < ligaments.size(); ++l) {
       const DiskLigamentPair& pair = ligaments[l];
       fem::NodeLigamentData& data = evaluation->ligaments[l];
-      fem::calcNodeLigament(pair.ligament, getPose(state, pair.body), getTwist(state, pair.body),
+      evaluation->input_ligament_pose[l] = getPose(state, pair.body);
+      evaluation->input_ligament_twist[l] = getTwist(state, pair.body);
+      fem::calcNodeLigament(pair.ligament, evaluation->input_ligament_pose[l], evaluation->input_ligament_twist[l],
                             getPositions(state, pair.disk), getVelocities(state, pair.disk), options, &data);
       pair.ligament.attachment.addForceToNodes(data.point_force, evaluation->node_force_N[pair.disk]);
       evaluation->ligament_body_force_G[l] =
@@ -212,6 +326,7 @@ class DiskForcesImpl : public SimTK::Force::Custom::Implementation {
   std::vector<SimTK::MobilizedBody> mobilized_bodies_;
   // Topology "cache": filled in realizeTopology, constant afterwards (Simbody's convention).
   mutable std::vector<SimTK::DiscreteVariableIndex> positions_, velocities_;
+  mutable SimTK::DiscreteVariableIndex linearized_;
   mutable SimTK::CacheEntryIndex evaluation_;
 };
 
@@ -249,6 +364,8 @@ Eigen::VectorXd& DiskForces::updNodePositions(SimTK::State& state, int disk) con
 Eigen::VectorXd& DiskForces::updNodeVelocities(SimTK::State& state, int disk) const {
   return getDiskImpl().updVelocities(state, disk);
 }
+void DiskForces::setLinearized(SimTK::State& state, bool on) const { getDiskImpl().setLinearized(state, on); }
+bool DiskForces::isLinearized(const SimTK::State& state) const { return getDiskImpl().isLinearized(state); }
 const DiskEvaluation& DiskForces::getEvaluation(const SimTK::State& state) const {
   return getDiskImpl().getEvaluation(state);
 }

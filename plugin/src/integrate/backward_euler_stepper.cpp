@@ -141,6 +141,13 @@ Eigen::MatrixXd BackwardEulerStepper::calcRigidJacobian(double h, const Iterate&
   const int nu = it.u.size();
   Eigen::MatrixXd jacobian(nu, nu);
   Iterate plus = it;
+  // The perturbed states' disk forces expand the iterate's evaluation (DiskForces::setLinearized),
+  // which trial_ must hold; the layers are not queried again for every column.
+  const disk::DiskForces* disks = disk_block_ ? &disk_block_->getDiskForces() : nullptr;
+  if (disks) {
+    if (!trial_is_iterate_) evaluate(it, h);
+    disks->setLinearized(trial_, true);
+  }
   for (int j = 0; j < nu; ++j) {
     const double du = 1e-7 * std::max(1.0, std::abs(it.u[j]));
     plus.u[j] = it.u[j] + du;
@@ -149,6 +156,7 @@ Eigen::MatrixXd BackwardEulerStepper::calcRigidJacobian(double h, const Iterate&
     if (with_border) disk_block_->setBorderColumn(trial_, j, du, h);
     plus.u[j] = it.u[j];
   }
+  if (disks) disks->setLinearized(trial_, false);
   trial_is_iterate_ = false;  // the trial now holds the last perturbed state
   return jacobian;
 }
@@ -170,7 +178,7 @@ void BackwardEulerStepper::noteInversion() {
   if (disk_block_ && disk_block_->getInvertedElement() >= 0) last_failure_ = disk_block_->describeInversion();
 }
 
-void BackwardEulerStepper::calcResidual(double h, Iterate* it, bool with_disks) {
+void BackwardEulerStepper::calcResidual(double h, Iterate* it, bool with_disks, bool with_disk_tangent) {
   evaluate(*it, h);
   const SimTK::Vector& udot = trial_.getUDot();
   const SimTK::Vector& zdot = trial_.getZDot();
@@ -193,7 +201,7 @@ void BackwardEulerStepper::calcResidual(double h, Iterate* it, bool with_disks) 
     system_.getMatterSubsystem().multiplyByM(trial_, r, Mr);
     double energy = 0;
     for (int i = 0; i < r.size(); ++i) energy += r[i] * Mr[i];
-    energy += disk_block_->calcResidual(state_, trial_, it->v, h, &it->r_v);
+    energy += disk_block_->calcResidual(state_, trial_, it->v, h, &it->r_v, with_disk_tangent);
     norm = std::sqrt(std::max(0.0, energy));
   }
   trial_is_iterate_ = true;
@@ -233,7 +241,7 @@ bool BackwardEulerStepper::tryLinearizedStep(double h) {
   current.u = state_.getU();
   current.z = state_.getZ();
   if (disk_block_) current.v = disk_block_->getVelocities(state_);
-  calcResidual(h, &current);
+  calcResidual(h, &current, true, true);  // the matrix follows at this iterate
   if (!std::isfinite(current.residual) || !updateJacobian(h, &current, true)) {
     noteInversion();
     return false;
@@ -316,13 +324,14 @@ bool BackwardEulerStepper::tryNewton(double h) {
   current.u = rigid_frozen_ ? state_.getU() : state_.getU() + h * state_.getUDot();
   current.z = rigid_frozen_ ? state_.getZ() : state_.getZ() + h * state_.getZDot();
   if (disk_block_) current.v = disk_block_->getVelocities(state_);
-  calcResidual(h, &current);
+  const bool new_matrix = !jacobian_valid_ || jacobian_h_ != h;
+  calcResidual(h, &current, true, new_matrix);
   if (!std::isfinite(current.residual)) {
     noteInversion();
     return false;
   }
   bool fresh_jacobian = false;
-  if (!jacobian_valid_ || jacobian_h_ != h) {
+  if (new_matrix) {
     if (!updateJacobian(h, &current, true)) return false;
     fresh_jacobian = true;
   }
@@ -431,6 +440,7 @@ bool BackwardEulerStepper::acceptTrial(int iterations) {
     stats_.solve_s = times.solve_s;
     stats_.contact_pairs_computed = times.contact_pairs_computed;
     stats_.contact_pairs_kept = times.contact_pairs_kept;
+    stats_.contact_pairs_linearized = times.contact_pairs_linearized;
   }
   records_.push_back(record);
   return true;

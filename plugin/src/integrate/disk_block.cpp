@@ -47,6 +47,7 @@ DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForce
     diagonal_.push_back(std::move(diagonal));
     solver_.analyzePattern(pattern, static_cast<int>(matrix_.size()) - 1);
   }
+  tangent_x_.resize(numDisks());
   border_B_.resize(numDisks());
   border_E_.resize(numDisks());
   base_force_.resize(numDisks());
@@ -103,12 +104,31 @@ double DiskBlock::evaluateContacts(const SimTK::State& trial) {
   times_.contact_s += elapsed_s;
   contact_count_ = 0;
   for (const fem::EfContactData& data : evaluation.contacts) contact_count_ += data.num_contacts;
-  for (bool kept : evaluation.contact_reused) ++(kept ? times_.contact_pairs_kept : times_.contact_pairs_computed);
+  if (evaluation.linearized) {
+    times_.contact_pairs_linearized += static_cast<long long>(evaluation.contacts.size());
+  } else {
+    for (bool kept : evaluation.contact_reused) ++(kept ? times_.contact_pairs_kept : times_.contact_pairs_computed);
+  }
   return elapsed_s;
 }
 
+void DiskBlock::assemble(int disk, const Eigen::VectorXd& x, bool with_tangent) {
+  if (with_tangent && tangent_x_[disk].size() == x.size() && tangent_x_[disk] == x) return;  // assembled already
+  const Clock::time_point start = Clock::now();
+  const fem::FemModel& fem = *disks_.getDiskSet().getDisks()[disk].fem;
+  fem::calcFemState(fem, x, with_tangent ? fem::AssemblyOutput::kForceAndStiffness : fem::AssemblyOutput::kForce,
+                    &fem_data_[disk]);
+  times_.assembly_s += secondsSince(start);
+  if (with_tangent && fem_data_[disk].first_invalid_element < 0) {
+    tangent_x_[disk] = x;
+  } else {
+    tangent_x_[disk].resize(0);
+  }
+}
+
 double DiskBlock::calcResidual(const SimTK::State& state_n, const SimTK::State& trial,
-                               const std::vector<Eigen::VectorXd>& v, double h, std::vector<Eigen::VectorXd>* r_v) {
+                               const std::vector<Eigen::VectorXd>& v, double h, std::vector<Eigen::VectorXd>* r_v,
+                               bool with_tangent) {
   const disk::DiskEvaluation& evaluation = disks_.getEvaluation(trial);
   r_v->resize(numDisks());
   inverted_disk_ = inverted_element_ = -1;
@@ -116,9 +136,7 @@ double DiskBlock::calcResidual(const SimTK::State& state_n, const SimTK::State& 
   for (int d = 0; d < numDisks(); ++d) {
     const disk::DiskBody& body = disks_.getDiskSet().getDisks()[d];
     const fem::FemModel& fem = *body.fem;
-    const Clock::time_point start = Clock::now();
-    fem::calcFemState(fem, disks_.getNodePositions(trial, d), fem::AssemblyOutput::kForce, &fem_data_[d]);
-    times_.assembly_s += secondsSince(start);
+    assemble(d, disks_.getNodePositions(trial, d), with_tangent);
     if (fem_data_[d].first_invalid_element >= 0) {
       inverted_disk_ = d;
       inverted_element_ = fem_data_[d].first_invalid_element;
@@ -159,9 +177,8 @@ void DiskBlock::beginMatrix(const SimTK::State& trial, double h, bool anticipate
   for (int d = 0; d < numDisks(); ++d) {
     const disk::DiskBody& body = disks_.getDiskSet().getDisks()[d];
     const fem::FemModel& fem = *body.fem;
+    assemble(d, disks_.getNodePositions(trial, d), true);
     const Clock::time_point start = Clock::now();
-    fem::calcFemState(fem, disks_.getNodePositions(trial, d), fem::AssemblyOutput::kForceAndStiffness,
-                      &fem_data_[d]);
     const double alpha = fem.getOptions().rayleigh_mass_per_s, beta = fem.getOptions().rayleigh_stiffness_s;
     if (beta != 0 && fem.getOptions().stiffness_damping == fem::StiffnessDamping::kTangent) {
       damping_stiffness_[d] = fem_data_[d].stiffness;  // held for the residual's βKv

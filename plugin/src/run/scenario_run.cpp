@@ -209,6 +209,7 @@ class BackwardEulerAdvancer final : public Advancer {
                stats.steps > 0 ? static_cast<double>(stats.contact_nodes) / static_cast<double>(stats.steps) : 0.0)
           .set("contact_pairs_computed", stats.contact_pairs_computed)
           .set("contact_pairs_kept", stats.contact_pairs_kept)
+          .set("contact_pairs_linearized", stats.contact_pairs_linearized)
           .set("solver_time_breakdown_s", std::move(times));
     }
   }

@@ -52,8 +52,15 @@ struct DiskEvaluation {
   std::vector<Eigen::VectorXd> input_x, input_v;
   std::vector<fem::RigidPose> input_pose;
   std::vector<fem::RigidTwist> input_twist;
+  /// [ligaments] the ligament body's pose and twist of this evaluation's ligaments.
+  std::vector<fem::RigidPose> input_ligament_pose;
+  std::vector<fem::RigidTwist> input_ligament_twist;
   /// [contacts] whether this evaluation kept the contact's data from the previous one.
   std::vector<bool> contact_reused;
+  /// Whether the forces are the first-order expansion of the evaluation before in the bodies'
+  /// motion (DiskForces::setLinearized); the per-contact and per-ligament data and the inputs
+  /// are then that evaluation's.
+  bool linearized = false;
 };
 
 class DiskForces : public SimTK::Force::Custom {
@@ -79,6 +86,18 @@ class DiskForces : public SimTK::Force::Custom {
   /// The contacts and ligaments at `state` (realized to Velocity at least); computed on the
   /// first call after the state changed and cached in it.
   const DiskEvaluation& getEvaluation(const SimTK::State& state) const;
+
+  /// Linearised evaluations, for Jacobian columns over the rigid mobilities: while on in `state`,
+  /// a realization whose disk nodes (x and v) are those of the last full evaluation in its cache
+  /// takes the contact and ligament forces from that evaluation's analytic body Jacobians,
+  ///   f = f₀ + ∂f/∂X δX + ∂f/∂V δV   (node forces and body wrenches),
+  /// with δX the bodies' displacement (δp; δθ, R R₀ᵀ as a rotation vector) and δV their twist's
+  /// change since then, instead of querying the layers again (fem::calcEfContact's and
+  /// fem::calcNodeLigament's Jacobians, finite-difference checked in their tests; the damping
+  /// forces' variation with position is left out there, as in the coupled matrix). A stepper
+  /// turns it on around its differences over u and off after; it invalidates Stage::Velocity.
+  void setLinearized(SimTK::State& state, bool on) const;
+  bool isLinearized(const SimTK::State& state) const;
 
   /// The pose (R_GB, p_GB) and twist (ω, velocity of the origin; G) of model body `body` [m, m/s].
   fem::RigidPose getBodyPose(const SimTK::State& state, int body) const;

@@ -92,7 +92,9 @@ struct BackwardEulerStats {
   /// Over the stepper's realizations of its trial state (each a fresh DiskForces evaluation):
   long long contact_pairs_computed = 0;  ///< disk–layer contacts computed
   long long contact_pairs_kept = 0;      ///< ... kept unchanged from the evaluation before (the
-                                         ///< skull's, in the columns over the mandible's mobilities)
+                                         ///< skull's, where only the mandible moved)
+  long long contact_pairs_linearized = 0;  ///< ... expanded from it in the bodies' motion (the
+                                           ///< Jacobian columns over u, DiskForces::setLinearized)
   double assembly_s = 0;             ///< wall time: disk material force and tangent
   double contact_s = 0;              ///< wall time: contacts and ligaments
   double factorization_s = 0;        ///< wall time: factorisations and Schur complements
@@ -150,8 +152,10 @@ class BackwardEulerStepper {
   /// Evaluates `it` (sets trial_ to it, realizes): its residuals r_u = u − u_n − h·u̇, r_z
   /// likewise and r_v (disk_block.h); its residual is +∞ when anything is non-finite or an
   /// element inverted. Without `with_disks` only r_u and r_z are formed (the disk contacts are
-  /// still evaluated by the realization; the finite differences over u need no more).
-  void calcResidual(double h, Iterate* it, bool with_disks = true);
+  /// still evaluated by the realization; the finite differences over u need no more). With
+  /// `with_disk_tangent` the disks' material tangent comes with their force, for the matrix that
+  /// the caller forms next at `it`.
+  void calcResidual(double h, Iterate* it, bool with_disks = true, bool with_disk_tangent = false);
   /// Makes the (realized) trial the state at t_n + h.
   bool acceptTrial(int iterations);
   /// A step of h, cut into halves (recursively) while a part fails.
@@ -166,6 +170,9 @@ class BackwardEulerStepper {
   bool updateJacobian(double h, Iterate* it, bool at_predictor);
   /// ∂r_u/∂u at `it` (evaluated) by forward differences, the disk velocities held; with
   /// `with_border` each perturbed state also gives the disk block its border column ∂r_v/∂u_j.
+  /// The disks' forces in the perturbed states are the first-order expansion of their
+  /// evaluation at `it` (DiskForces::setLinearized), so the columns hold their analytic contact
+  /// and ligament Jacobians.
   Eigen::MatrixXd calcRigidJacobian(double h, const Iterate& it, bool with_border);
   /// After the linearised update: up to kMaxRigidCorrections Newton updates of u (the disks'
   /// velocities held), each kept only if it lowers the residual, ∂r_u/∂u formed afresh once when

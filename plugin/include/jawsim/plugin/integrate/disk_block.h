@@ -12,7 +12,9 @@
 ///   A = ∂r_v/∂v = (1 + hα) M + (h² + hβ) K − h² ∂f_ext/∂x − h ∂f_ext/∂v    (sparse, SPD;
 ///                                   plus the predicted contacts, see kAnticipatedContactFraction)
 ///   B = ∂r_v/∂u = −h ∂f_ext/∂u     by forward differences of f_ext through Simbody's realize
-///                                   (the same perturbed realizations that form ∂r_u/∂u)
+///                                   (the same perturbed realizations that form ∂r_u/∂u, whose
+///                                   disk forces expand the iterate's analytically:
+///                                   DiskForces::setLinearized)
 ///   E = ∂r_u/∂v = −h M_r⁻¹ J_bᵀ (∂W_b/∂v + h ∂W_b/∂x)   (analytic: W_b the disk's spatial
 ///                                   force on rigid body b, J_b its frame Jacobian, M_r the
 ///                                   rigid mass matrix)
@@ -42,6 +44,7 @@ struct DiskBlockTimes {
   /// Counted at each evaluateContacts (the stepper calls it once per fresh trial state):
   long long contact_pairs_computed = 0;  ///< disk–layer contacts computed
   long long contact_pairs_kept = 0;      ///< ... kept from the previous evaluation (inputs unchanged)
+  long long contact_pairs_linearized = 0;  ///< ... expanded from it (DiskForces::setLinearized)
 };
 
 class DiskBlock {
@@ -58,6 +61,7 @@ class DiskBlock {
   DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks, bool reuse_factorization = true);
 
   int numDisks() const { return static_cast<int>(fem_data_.size()); }
+  const disk::DiskForces& getDiskForces() const { return disks_; }
   /// At the start of a step h from `state_n`: the corotated damping stiffness K_β of the disks
   /// that use one, at the predictor x_n + h v_n and held for the step, so that the damping force
   /// −βK_β v is linear in v and A holds its exact Jacobian hβK_β. (Held from x_n it would read the
@@ -74,9 +78,11 @@ class DiskBlock {
   double evaluateContacts(const SimTK::State& trial);
   /// r_v per disk at the realized `trial`; returns Σ_d r_vᵀ M⁻¹ r_v [kg·m²/s²], the squared
   /// kinetic-energy norm of the residual (comparable to the rigid r_uᵀ M_r r_u), or +∞ for a
-  /// non-finite value or an inverted element (then getInvertedElement names it).
+  /// non-finite value or an inverted element (then getInvertedElement names it). With
+  /// `with_tangent` the material tangent is assembled with the force, for a beginMatrix at the
+  /// same iterate to use.
   double calcResidual(const SimTK::State& state_n, const SimTK::State& trial, const std::vector<Eigen::VectorXd>& v,
-                      double h, std::vector<Eigen::VectorXd>* r_v);
+                      double h, std::vector<Eigen::VectorXd>* r_v, bool with_tangent = false);
 
   /// At the realized Newton iterate `trial`: forms A and E and keeps the node forces that the
   /// border columns are differenced against.
@@ -130,6 +136,9 @@ class DiskBlock {
   void addLigamentBlocks(int disk, const disk::DiskEvaluation& evaluation, double h);
   void addBodyCoupling(const SimTK::State& trial, int body, int disk, const Eigen::MatrixXd& wrench_jacobian,
                        double h);
+  /// The material force, and the tangent `with_tangent`, of disk `disk` at x into fem_data_
+  /// (nothing to do for a tangent that is there already at the same x).
+  void assemble(int disk, const Eigen::VectorXd& x, bool with_tangent);
   /// Factorises the current matrix into solver_ (its border included); false as endMatrix.
   bool factorizeMatrix();
 
@@ -137,6 +146,7 @@ class DiskBlock {
   const disk::DiskForces& disks_;
   const bool reuse_factorization_;
   std::vector<fem::FemData> fem_data_;          ///< [disks] scratch of calcFemState
+  std::vector<Eigen::VectorXd> tangent_x_;      ///< [disks] x of the tangent in fem_data_ (empty: none)
   /// [disks] K_β of the damping βK_β v: the tangent held from the last matrix, or the corotated
   /// stiffness at the step's predictor (fem::StiffnessDamping).
   std::vector<fem::SparseMatrix> damping_stiffness_;
