@@ -50,7 +50,7 @@ void multiplyBordered(const BorderedMatrix& K, const Eigen::VectorXd& v, Eigen::
   z->resize(v.size());
   const Eigen::VectorXd y = v.tail(m);
   const int blocks = static_cast<int>(K.A_upper.size());
-#pragma omp parallel for num_threads(2) schedule(static, 1) if (blocks > 1)
+  // Serial: a product takes a fraction of a millisecond, less than a parallel region's hand-off.
   for (int i = 0; i < blocks; ++i) {
     const Eigen::Index n = offsets[i + 1] - offsets[i];
     auto z_i = z->segment(offsets[i], n);

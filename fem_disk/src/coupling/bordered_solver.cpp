@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "jawsim/fem_disk/core/block_threads.h"
 #include "jawsim/fem_disk/core/error.h"
 
 namespace jawsim::fem {
@@ -34,7 +35,8 @@ bool BorderedSolver::factorizeBlocks(const std::vector<const SparseMatrix*>& A_u
   const int n = numBlocks();
   int failures = 0;
   bordered_ = false;
-#pragma omp parallel for num_threads(2) schedule(static, 1) reduction(+ : failures) if (n > 1)
+  const int threads = calcBlockThreads(n);
+#pragma omp parallel for num_threads(threads) schedule(static, 1) reduction(+ : failures) if (threads > 1)
   for (int i = 0; i < n; ++i) failures += factorizeBlock(*A_upper[static_cast<size_t>(i)], i) ? 0 : 1;
   return failures == 0;
 }
@@ -46,7 +48,8 @@ void BorderedSolver::setBorders(const std::vector<Eigen::MatrixXd>& B, const std
   C_size_ = m;
   Eigen::MatrixXd EZ = Eigen::MatrixXd::Zero(m, m);
   const int num_blocks = numBlocks();
-#pragma omp parallel for num_threads(2) schedule(static, 1) if (num_blocks > 1)
+  const int threads = calcBlockThreads(num_blocks);
+#pragma omp parallel for num_threads(threads) schedule(static, 1) if (threads > 1)
   for (int i = 0; i < num_blocks; ++i) {
     Block& b = blocks_[static_cast<size_t>(i)];
     JAWSIM_ASSERT(b.factorized && B[i].rows() == b.n && B[i].cols() == m && E[i].rows() == m && E[i].cols() == b.n);
@@ -94,7 +97,8 @@ void BorderedSolver::solve(const std::vector<Eigen::VectorXd>& f, const Eigen::V
   JAWSIM_ASSERT(bordered_ && f.size() == blocks_.size() && g.size() == C_size_);
   x->resize(blocks_.size());
   const int num_blocks = numBlocks();
-#pragma omp parallel for num_threads(2) schedule(static, 1) if (num_blocks > 1)
+  const int threads = calcBlockThreads(num_blocks);
+#pragma omp parallel for num_threads(threads) schedule(static, 1) if (threads > 1)
   for (int i = 0; i < num_blocks; ++i) {
     JAWSIM_ASSERT(f[i].size() == blocks_[i].n);
     blocks_[i].cholmod->solve(f[i], &(*x)[i]);

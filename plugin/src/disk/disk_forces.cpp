@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <exception>
+#include <utility>
 
 #include <Eigen/Geometry>
-#include <utility>
 
 #if JAWSIM_HAVE_OPENMP
 #include <omp.h>

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "jawsim/fem_disk/assembly/corotated_stiffness.h"
+#include "jawsim/fem_disk/core/block_threads.h"
 #include "jawsim/fem_disk/core/error.h"
 
 namespace jawsim::plugin::integrate::internal {
@@ -67,7 +68,8 @@ bool DiskBlock::beginStep(const SimTK::State& state_n, double h) {
   }
   std::vector<int> inverted(static_cast<size_t>(num_disks), -1);
   // The disks are independent: one thread each (the assembly is serial within a disk).
-#pragma omp parallel for num_threads(2) schedule(static, 1) if (num_disks > 1)
+  const int threads = fem::calcBlockThreads(num_disks);
+#pragma omp parallel for num_threads(threads) schedule(static, 1) if (threads > 1)
   for (int d = 0; d < num_disks; ++d) {
     if (predictor[d].size() == 0) continue;
     inverted[d] = fem::calcCorotatedLinearStiffness(*disks_.getDiskSet().getDisks()[d].fem, predictor[d],
@@ -198,42 +200,42 @@ void DiskBlock::beginMatrix(const SimTK::State& trial, double h, bool anticipate
     border_E_[d].setZero(nu, fem.numDofs());
   }
   // E: the rigid residual's response to the node velocities, through the disk's spatial force on
-  // each rigid body (the skull is Ground and has none).
+  // each rigid body (the skull is Ground and has none), node by node: −h G ∂W/∂v_i with
+  // ∂W/∂v_i = (moment; force) damping + h ∂W/∂x_i, G = M_r⁻¹ J_bᵀ.
   const disk::DiskSet& set = disks_.getDiskSet();
   for (size_t c = 0; c < set.getContacts().size(); ++c) {
     const disk::DiskContactPair& pair = set.getContacts()[c];
     const fem::EfContactData& data = evaluation.contacts[c];
+    if (data.num_contacts == 0) continue;
+    const Eigen::MatrixXd hG = h * calcBodyMobility(trial, pair.body);
+    if (hG.size() == 0) continue;
     const disk::DiskBody& body = set.getDisks()[pair.disk];
     const Eigen::VectorXd& x = disks_.getNodePositions(trial, pair.disk);
     const Eigen::Vector3d origin = disks_.getBodyPose(trial, pair.body).translation;
-    const int n_dofs = body.fem->numDofs();
-    Eigen::MatrixXd wrench(6, n_dofs);  // (moment; force) per node dof: ∂W/∂v + h ∂W/∂x
-    wrench.setZero();
-    bool any = false;
     for (size_t k = 0; k < body.surface_to_node.size(); ++k) {
       if (!data.in_contact[k]) continue;
-      any = true;
       const int node = body.surface_to_node[k];
       const Eigen::Vector3d x_i = x.segment<3>(3 * node);
       const Eigen::Matrix<double, 6, 3> dW_dx = data.calcBodyWrenchNodeJacobian(static_cast<int>(k), origin, x_i);
       const Eigen::Map<const Eigen::Matrix3d> damping(&data.node_damping[9 * k]);
-      wrench.block<3, 3>(0, 3 * node) = -skew(x_i - origin) * damping + h * dW_dx.bottomRows<3>();
-      wrench.block<3, 3>(3, 3 * node) = -damping + h * dW_dx.topRows<3>();
+      Eigen::Matrix<double, 6, 3> wrench;  // (moment; force)
+      wrench.topRows<3>() = -skew(x_i - origin) * damping + h * dW_dx.bottomRows<3>();
+      wrench.bottomRows<3>() = -damping + h * dW_dx.topRows<3>();
+      border_E_[pair.disk].middleCols<3>(3 * node).noalias() -= hG.lazyProduct(wrench);
     }
-    if (any) addBodyCoupling(trial, pair.body, pair.disk, wrench, h);
   }
   for (size_t l = 0; l < set.getLigaments().size(); ++l) {
     const disk::DiskLigamentPair& pair = set.getLigaments()[l];
     if (pair.ligament.anchor_frame == fem::LigamentAnchorFrame::kWorld) continue;
+    const Eigen::MatrixXd hG = h * calcBodyMobility(trial, pair.body);
+    if (hG.size() == 0) continue;
     const fem::NodeLigamentData& data = evaluation.ligaments[l];
-    const int n_dofs = set.getDisks()[pair.disk].fem->numDofs();
-    Eigen::MatrixXd wrench = Eigen::MatrixXd::Zero(6, n_dofs);
     const std::vector<int>& nodes = pair.ligament.attachment.getNodes();
     for (size_t j = 0; j < nodes.size(); ++j) {
-      wrench.block<6, 3>(0, 3 * nodes[j]) =
+      const Eigen::Matrix<double, 6, 3> wrench =
           data.body_node_damping.block<6, 3>(0, 3 * j) + h * data.body_node_jacobian.block<6, 3>(0, 3 * j);
+      border_E_[pair.disk].middleCols<3>(3 * nodes[j]).noalias() -= hG.lazyProduct(wrench);
     }
-    addBodyCoupling(trial, pair.body, pair.disk, wrench, h);
   }
 }
 
@@ -296,13 +298,11 @@ void DiskBlock::addLigamentBlocks(int disk, const disk::DiskEvaluation& evaluati
   }
 }
 
-void DiskBlock::addBodyCoupling(const SimTK::State& trial, int body, int disk, const Eigen::MatrixXd& wrench_jacobian,
-                                double h) {
+Eigen::MatrixXd DiskBlock::calcBodyMobility(const SimTK::State& trial, int body) const {
   const SimTK::MobilizedBody& mobod = disks_.getMobilizedBody(body);
-  if (mobod.isGround()) return;
+  if (mobod.isGround()) return {};
   const SimTK::SimbodyMatterSubsystem& matter = system_.getMatterSubsystem();
   const int nu = trial.getNU();
-  // G = M_r⁻¹ J_bᵀ: the rigid accelerations per unit spatial force (moment; force) at the origin.
   Eigen::MatrixXd G(nu, 6);
   SimTK::Vector generalized(nu), acceleration(nu);
   for (int k = 0; k < 6; ++k) {
@@ -313,7 +313,7 @@ void DiskBlock::addBodyCoupling(const SimTK::State& trial, int body, int disk, c
     matter.multiplyByMInv(trial, generalized, acceleration);
     for (int i = 0; i < nu; ++i) G(i, k) = acceleration[i];
   }
-  border_E_[disk].noalias() -= h * G * wrench_jacobian;
+  return G;
 }
 
 void DiskBlock::setBorderColumn(const SimTK::State& perturbed, int j, double du, double h) {
@@ -371,7 +371,7 @@ bool DiskBlock::solve(const std::vector<Eigen::VectorXd>& r_v, const Eigen::Vect
   if (!factor_current_ && matrix_solved_ && !factorizeMatrix()) return false;
   matrix_solved_ = true;
   if (!factor_current_) {
-    Clock::time_point start = Clock::now();
+    const Clock::time_point start = Clock::now();
     fem::BorderedMatrix K;
     for (int d = 0; d < numDisks(); ++d) {
       K.A_upper.push_back(&matrix_[d]);

@@ -8,19 +8,14 @@
 
 #include <Eigen/Dense>
 
+#include "../../support/random_matrix.h"
+
 #include "jawsim/fem_disk/coupling/bordered_gmres.h"
 
 namespace jawsim::fem {
 namespace {
 
-Eigen::MatrixXd randomMatrix(Eigen::Index rows, Eigen::Index cols, unsigned seed, double scale) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd M(rows, cols);
-  for (Eigen::Index j = 0; j < cols; ++j)
-    for (Eigen::Index i = 0; i < rows; ++i) M(i, j) = scale * normal(rng);
-  return M;
-}
+using test::randomMatrix;
 
 // An SPD block like a disk's step matrix: a 3-D grid Laplacian (stiffness) plus a diagonal
 // (mass), its couplings scaled by `stiffness`; upper triangle.

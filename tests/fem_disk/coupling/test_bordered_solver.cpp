@@ -8,6 +8,8 @@
 
 #include <Eigen/Dense>
 
+#include "../../support/random_matrix.h"
+
 #include "jawsim/fem_disk/assembly/fem_assembly.h"
 #include "jawsim/fem_disk/coupling/bordered_solver.h"
 #include "jawsim/fem_disk/material/neo_hookean.h"
@@ -16,14 +18,7 @@
 namespace jawsim::fem {
 namespace {
 
-Eigen::MatrixXd randomMatrix(Eigen::Index rows, Eigen::Index cols, unsigned seed, double scale) {
-  std::mt19937 rng(seed);
-  std::normal_distribution<double> normal;
-  Eigen::MatrixXd M(rows, cols);
-  for (Eigen::Index j = 0; j < cols; ++j)
-    for (Eigen::Index i = 0; i < rows; ++i) M(i, j) = scale * normal(rng);
-  return M;
-}
+using test::randomMatrix;
 
 // A backward-Euler-like FEM block K(x) + M/h² of a 4 × 3 × 2 mm box (neo-Hookean, E = 1 MPa),
 // upper triangle, evaluated at a state stretched by (1 + strain, 1 + strain/2, 1 + strain/4).

@@ -21,7 +21,8 @@
 /// numeric factorisation per block and an m-column solve each; each right-hand side then costs one
 /// solve per block — so a modified Newton that keeps the matrix reuses everything, and a stale
 /// factorisation preconditions a Krylov solve with a newer matrix (bordered_gmres.h). The blocks
-/// are independent: their factorisations and solves run on up to two threads.
+/// are independent: their factorisations, borders and solves run on up to two threads
+/// (calcBlockThreads).
 
 #include <vector>
 
@@ -71,7 +72,7 @@ class BorderedSolver {
                  const Eigen::Ref<const Eigen::MatrixXd>& C);
 
   /// Solves the bordered system for one right-hand side (f_i: n_i per block, g: m) with the
-  /// current factors and border (the blocks' solves on up to two threads).
+  /// current factors and border (the blocks on up to two threads).
   void solve(const std::vector<Eigen::VectorXd>& f, const Eigen::VectorXd& g, std::vector<Eigen::VectorXd>* x,
              Eigen::VectorXd* y);
   /// One block.

@@ -134,8 +134,9 @@ class DiskBlock {
   void addContactBlocks(int disk, const SimTK::State& trial, const disk::DiskEvaluation& evaluation, double h,
                         bool anticipate);
   void addLigamentBlocks(int disk, const disk::DiskEvaluation& evaluation, double h);
-  void addBodyCoupling(const SimTK::State& trial, int body, int disk, const Eigen::MatrixXd& wrench_jacobian,
-                       double h);
+  /// G = M_r⁻¹ J_bᵀ (nu × 6): the rigid accelerations per unit spatial force (moment; force) on
+  /// model body `body` at its origin; empty for Ground.
+  Eigen::MatrixXd calcBodyMobility(const SimTK::State& trial, int body) const;
   /// The material force, and the tangent `with_tangent`, of disk `disk` at x into fem_data_
   /// (nothing to do for a tangent that is there already at the same x).
   void assemble(int disk, const Eigen::VectorXd& x, bool with_tangent);
