@@ -4,6 +4,7 @@
 
 #include <Eigen/Dense>
 
+#include "jawsim/fem_disk/core/block_threads.h"
 #include "jawsim/fem_disk/core/error.h"
 
 namespace jawsim::fem {
@@ -50,7 +51,8 @@ void multiplyBordered(const BorderedMatrix& K, const Eigen::VectorXd& v, Eigen::
   z->resize(v.size());
   const Eigen::VectorXd y = v.tail(m);
   const int blocks = static_cast<int>(K.A_upper.size());
-  // Serial: a product takes a fraction of a millisecond, less than a parallel region's hand-off.
+  const int threads = calcBlockThreads(blocks);
+#pragma omp parallel for num_threads(threads) schedule(static, 1) if (threads > 1)
   for (int i = 0; i < blocks; ++i) {
     const Eigen::Index n = offsets[i + 1] - offsets[i];
     auto z_i = z->segment(offsets[i], n);

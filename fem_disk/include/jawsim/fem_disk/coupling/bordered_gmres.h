@@ -42,7 +42,7 @@ struct BorderedGmresReport {
 };
 
 /// z = [K v] for a stacked v = [x_1; …; x_k; y] (blocks in order, then the border; v and z of
-/// length Σ n_i + m).
+/// length Σ n_i + m); the blocks' products run on up to two threads (calcBlockThreads).
 void multiplyBordered(const BorderedMatrix& K, const Eigen::VectorXd& v, Eigen::VectorXd* z);
 
 /// Solves K (x, y) = (f, g) by left-preconditioned GMRES with `preconditioner`'s factors and
