@@ -104,17 +104,17 @@ JsonValue expectTheWholeTaskHoldsTheDisks(const std::string& task, double min_ga
   return summary;
 }
 
-/// The paper's check of a task's disk stresses (issue 5): each disk's peak von Mises stress
-/// within 0.3× to 3× of Sagl et al. 2019's (read from their figures 5 and 6).
-void expectPeakVonMisesNearThePapers(const JsonValue& summary, double paper_pa) {
+/// The paper's check of a task's disk stresses (issue 5): each disk's peak `key` stress (element
+/// or nodal) within 0.3× to 3× of Sagl et al. 2019's (read from their figures 5 and 6).
+void expectPeakNearThePapers(const JsonValue& summary, const char* key, double paper_pa) {
   const JsonValue* disks = summary.find("disks");
   ASSERT_NE(disks, nullptr);
   for (const char* side : {"left", "right"}) {
     const JsonValue* disk = disks->find(side);
     ASSERT_NE(disk, nullptr) << side;
-    const double peak = disk->find("peak_von_mises_pa")->asNumber();
-    EXPECT_GT(peak, 0.3 * paper_pa) << side;
-    EXPECT_LT(peak, 3 * paper_pa) << side;
+    const double peak = disk->find(key)->asNumber();
+    EXPECT_GT(peak, 0.3 * paper_pa) << side << " " << key;
+    EXPECT_LT(peak, 3 * paper_pa) << side << " " << key;
   }
 }
 
@@ -135,6 +135,12 @@ TEST(OpenWithDisks, TheFirstStepsRunWithoutCutsAndWriteTheDiskOutputs) {
     EXPECT_GT(disk->find("tets")->asNumber(), 5000) << side;
     const double von_mises = disk->find("peak_von_mises_pa")->asNumber();
     EXPECT_TRUE(std::isfinite(von_mises) && von_mises > 0) << side;
+    // A nodal average is a weighted mean of element values: its peaks are no larger.
+    const double nodal_von_mises = disk->find("peak_nodal_von_mises_pa")->asNumber();
+    EXPECT_GT(nodal_von_mises, 0) << side;
+    EXPECT_LE(nodal_von_mises, von_mises) << side;
+    EXPECT_LE(disk->find("peak_nodal_max_principal_pa")->asNumber(), disk->find("peak_max_principal_pa")->asNumber())
+        << side;
   }
   const double pressure = scenario_test::number(summary, "peak_contact_pressure_pa");
   EXPECT_TRUE(std::isfinite(pressure) && pressure >= 0);
@@ -164,11 +170,14 @@ TEST(OpenWithDisks, TheFirstStepsRunWithoutCutsAndWriteTheDiskOutputs) {
 }
 
 // The whole opening (issue 5's full-length run): a 20–50 mm gap (the paper: 30 mm) and peak disk
-// von Mises stresses near the paper's 250 kPa (measured: 329 and 369 kPa).
+// von Mises stresses near the paper's 250 kPa (measured: 328 and 372 kPa).
 TEST(OpenWithDisks, TheWholeOpeningRunsWithoutCutsAndTheDisksGoAlongWithTheCondyles) {
   SKIP_WITHOUT_DISK_MODEL();
   const JsonValue summary = expectTheWholeTaskHoldsTheDisks("open", 0.02, DiskTravel::kForward);
-  expectPeakVonMisesNearThePapers(summary, 250e3);
+  expectPeakNearThePapers(summary, "peak_von_mises_pa", 250e3);
+  expectPeakNearThePapers(summary, "peak_nodal_von_mises_pa", 250e3);  // measured: 278 and 343 kPa
+  // Not checked: the peak max principal stress, 0.96 and 0.61 MPa in single elements (6.4× the
+  // paper's 150 kPa) and 3 and 1 kPa in the nodal averages: the opened disks are in compression.
 }
 
 // The whole clench (issues 4 and 5): no cut, the disks held in their joints, peak von Mises near the
@@ -177,7 +186,10 @@ TEST(OpenWithDisks, TheWholeOpeningRunsWithoutCutsAndTheDisksGoAlongWithTheCondy
 TEST(ClenchWithDisks, TheWholeClenchRunsWithoutCutsHoldsTheDisksAndLoadsTheEminences) {
   SKIP_WITHOUT_DISK_MODEL();
   const JsonValue summary = expectTheWholeTaskHoldsTheDisks("clench", 0, DiskTravel::kInPlace);
-  expectPeakVonMisesNearThePapers(summary, 500e3);
+  expectPeakNearThePapers(summary, "peak_von_mises_pa", 500e3);
+  expectPeakNearThePapers(summary, "peak_nodal_von_mises_pa", 500e3);      // measured: 187 and 243 kPa
+  expectPeakNearThePapers(summary, "peak_nodal_max_principal_pa", 250e3);  // measured: 226 and 122 kPa
+  // (In single elements the max principal peaks at 1.3 and 0.65 MPa, 5.3× the paper's.)
   const auto contact = jawsim::plugin::output::readStoFile(outDir("clench_disks_full") / "contact.sto");
   const auto& last = contact.rows.back();
   const double bite = last[contact.findColumn("bite_force_N")];

@@ -32,9 +32,13 @@ DiskFieldRecorder::DiskFieldRecorder(const system::JawSystem& system, std::files
   const int n = disks ? disks->getDiskSet().numDisks() : 0;
   peak_von_mises_pa_.assign(n, 0.0);
   peak_max_principal_pa_.assign(n, 0.0);
+  peak_nodal_von_mises_pa_.assign(n, 0.0);
+  peak_nodal_max_principal_pa_.assign(n, 0.0);
   disk_frames_.resize(n);
   element_von_mises_.resize(n);
   element_max_principal_.resize(n);
+  nodal_von_mises_.resize(n);
+  nodal_max_principal_.resize(n);
   if (disks) cartilage_frames_.resize(disks->getDiskSet().getContacts().size());
 }
 
@@ -55,6 +59,10 @@ void DiskFieldRecorder::record(const SimTK::State& state, double time_s, bool la
     }
     peak_von_mises_pa_[d] = std::max(peak_von_mises_pa_[d], von_mises.maxCoeff());
     peak_max_principal_pa_[d] = std::max(peak_max_principal_pa_[d], max_principal.maxCoeff());
+    nodal_von_mises_[d] = fem::averageElementsToNodes(fem.getRestMesh(), von_mises, fem.getRestVolumes());
+    nodal_max_principal_[d] = fem::averageElementsToNodes(fem.getRestMesh(), max_principal, fem.getRestVolumes());
+    peak_nodal_von_mises_pa_[d] = std::max(peak_nodal_von_mises_pa_[d], nodal_von_mises_[d].maxCoeff());
+    peak_nodal_max_principal_pa_[d] = std::max(peak_nodal_max_principal_pa_[d], nodal_max_principal_[d].maxCoeff());
   }
   if (write_files_ && (last || time_s >= next_frame_s_ - 1e-12)) {
     writeFrames(state, time_s);
@@ -83,11 +91,8 @@ void DiskFieldRecorder::writeFrames(const SimTK::State& state, double time_s) {
     }
     fem::VtuFields fields;
     fields.point_data.push_back(makeField("displacement_m", 3, x - fem.getRestPositions()));
-    fields.point_data.push_back(makeField(
-        "von_mises_pa", 1, fem::averageElementsToNodes(fem.getRestMesh(), element_von_mises_[d], fem.getRestVolumes())));
-    fields.point_data.push_back(makeField("max_principal_pa", 1,
-                                          fem::averageElementsToNodes(fem.getRestMesh(), element_max_principal_[d],
-                                                                      fem.getRestVolumes())));
+    fields.point_data.push_back(makeField("von_mises_pa", 1, nodal_von_mises_[d]));
+    fields.point_data.push_back(makeField("max_principal_pa", 1, nodal_max_principal_[d]));
     fields.point_data.push_back(makeField("contact_pressure_pa", 1, pressure));
     fields.cell_data.push_back(makeField("von_mises_pa", 1, element_von_mises_[d]));
     fields.cell_data.push_back(makeField("max_principal_pa", 1, element_max_principal_[d]));
@@ -132,6 +137,8 @@ void DiskFieldRecorder::addSummaryKeys(JsonValue* summary) const {
                                 .set("name", body.name)
                                 .set("peak_von_mises_pa", peak_von_mises_pa_[d])
                                 .set("peak_max_principal_pa", peak_max_principal_pa_[d])
+                                .set("peak_nodal_von_mises_pa", peak_nodal_von_mises_pa_[d])
+                                .set("peak_nodal_max_principal_pa", peak_nodal_max_principal_pa_[d])
                                 .set("tets", static_cast<long long>(body.fem->numElements()))
                                 .set("nodes", static_cast<long long>(body.fem->numNodes())));
   }

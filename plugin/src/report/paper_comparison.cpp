@@ -66,6 +66,15 @@ std::vector<PaperRow> comparePaperFigures(const std::vector<LabelledMetrics>& ru
     addTaskRows(&rows, runs, "peak disk max principal [kPa]", task, true,
                 [](const RunMetrics& m) { return 1e-3 * m.getPeakMaxPrincipal(); });
   }
+  // The paper's figures read off nodal colour maps: the same peaks over the nodal averages.
+  for (const TaskFigure& task : kVonMises) {
+    addTaskRows(&rows, runs, "peak nodal von Mises [kPa]", task, true,
+                [](const RunMetrics& m) { return 1e-3 * m.getPeakNodalVonMises(); });
+  }
+  for (const TaskFigure& task : kPrincipal) {
+    addTaskRows(&rows, runs, "peak nodal max principal [kPa]", task, true,
+                [](const RunMetrics& m) { return 1e-3 * m.getPeakNodalMaxPrincipal(); });
+  }
   for (const TaskFigure& task : kVonMises) {
     addTaskRows(&rows, runs, "P90 element von Mises, last frame [kPa]", {task.task, task.paper, task.paper_text + " (peak)"},
                 true, [](const RunMetrics& m) { return 1e-3 * m.getP90VonMises(); });

@@ -101,8 +101,10 @@ void writePaperSection(std::ostream& md, const std::vector<LabelledMetrics>& run
   }
   md << "\n"
         "- Peaks are over every recorded sample and element (summary.json). In a tetrahedral mesh they sit on a few "
-        "sliver elements, so the 90th percentile (P90) of the element stresses at each disk's last frame is given "
-        "too; the paper reports peaks only, so its peak is the reference for both.\n"
+        "sliver elements, so the peaks of the nodal averages (the rest-volume weighted means of the elements around "
+        "each node: what a nodal colour map such as the paper's shows) and the 90th percentile (P90) of the element "
+        "stresses at each disk's last frame are given too; the paper reports peaks only, so its peak is the "
+        "reference for all three.\n"
         "- Contact pressure against principal stress: the paper finds the contact pressure about one order of "
         "magnitude above the maximum principal stress (a ratio of about 10). The P90 pressure is over the disk "
         "nodes in contact at the last frame.\n"

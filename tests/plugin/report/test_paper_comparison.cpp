@@ -36,6 +36,8 @@ RunMetrics makeDiskRun(const std::string& task, double peak_vm_pa) {
     d.side = side;
     d.peak_von_mises_pa = side[0] == 'l' ? peak_vm_pa : 0.5 * peak_vm_pa;
     d.peak_max_principal_pa = 4e5;
+    d.peak_nodal_von_mises_pa = 0.8 * d.peak_von_mises_pa;
+    d.peak_nodal_max_principal_pa = 1e5;
     d.p90_von_mises_pa = 1e5;
     d.p90_max_principal_pa = 5e4;
     d.p90_contact_pressure_pa = 6e5;
@@ -86,6 +88,11 @@ TEST(PaperComparison, RowsPerRunOfEachTask) {
   ASSERT_NE(protrusion, nullptr);
   EXPECT_DOUBLE_EQ(protrusion->getRatio(), 600.0 / 150);
   EXPECT_EQ(findRow(rows, "peak disk max principal [kPa]", "rest", ""), nullptr);  // no such figure
+  const PaperRow* nodal = findRow(rows, "peak nodal von Mises [kPa]", "open", "disks");
+  ASSERT_NE(nodal, nullptr);
+  EXPECT_DOUBLE_EQ(nodal->jawsim, 240);
+  EXPECT_DOUBLE_EQ(nodal->paper, 250);
+  EXPECT_DOUBLE_EQ(findRow(rows, "peak nodal max principal [kPa]", "protrude", "disks_again")->getRatio(), 100.0 / 100);
   const PaperRow* ratio = findRow(rows, "peak contact pressure / peak max principal", "open", "disks");
   ASSERT_NE(ratio, nullptr);
   EXPECT_DOUBLE_EQ(ratio->jawsim, 2e6 / 4e5);

@@ -9,7 +9,9 @@
 ///    contact_pressure_pa: at a layer vertex, the largest pressure of the disk nodes whose
 ///    closest layer triangle uses that vertex;
 ///  - the summary's `disks` object: per side peak_von_mises_pa, peak_max_principal_pa (over all
-///    recorded samples and elements), tets and nodes.
+///    recorded samples and elements), peak_nodal_von_mises_pa, peak_nodal_max_principal_pa (the
+///    same over the nodal averages of the point fields: what a nodal colour map such as the
+///    paper's shows, without the single-element peaks of slivers), tets and nodes.
 /// Frames are written every `frame_interval_s` of simulated time and at the last sample;
 /// each file is written atomically, and the .pvd is rewritten with every frame, so a run that
 /// stops part-way leaves complete files up to its last frame.
@@ -52,9 +54,11 @@ class DiskFieldRecorder {
   double next_frame_s_ = 0;
   std::vector<double> peak_von_mises_pa_;     ///< [disks]
   std::vector<double> peak_max_principal_pa_; ///< [disks]
+  std::vector<double> peak_nodal_von_mises_pa_, peak_nodal_max_principal_pa_;  ///< [disks]
   std::vector<std::vector<fem::PvdFrame>> disk_frames_, cartilage_frames_;
-  // Per disk, the last sample's element fields (for the next frame).
+  // Per disk, the last sample's element and nodal fields (for the next frame).
   std::vector<Eigen::VectorXd> element_von_mises_, element_max_principal_;
+  std::vector<Eigen::VectorXd> nodal_von_mises_, nodal_max_principal_;
 };
 
 }  // namespace jawsim::plugin::output

@@ -17,6 +17,8 @@ struct DiskMetrics {
   std::string side;
   double peak_von_mises_pa = 0;       ///< summary: over every recorded sample and element
   double peak_max_principal_pa = 0;   ///< summary: as above
+  /// summary: the same over the nodal averages (NaN for a run written before they were kept)
+  double peak_nodal_von_mises_pa = 0, peak_nodal_max_principal_pa = 0;
   double last_time_s = 0;             ///< the time of the last frame
   double p90_von_mises_pa = 0;        ///< 90th percentile of the element von Mises, last frame
   double p90_max_principal_pa = 0;    ///< 90th percentile of the element max principal, last frame
@@ -41,6 +43,8 @@ struct RunMetrics {
   /// The largest of the disks' (NaN without disks).
   double getPeakVonMises() const;
   double getPeakMaxPrincipal() const;
+  double getPeakNodalVonMises() const;
+  double getPeakNodalMaxPrincipal() const;
   double getP90VonMises() const;
   double getP90MaxPrincipal() const;
   double getP90ContactPressure() const;
