@@ -94,11 +94,11 @@ DiskSet::DiskSet(const model::JawModel& model, bool gravity) {
     options.area_mode = contact.area_mode;
     fem::ElasticFoundationLaw law(cartilage.law, "cartilage '" + cartilage.name + "'");
     // The clear nodes that cannot penetrate yet are not queried (motion culling), except those
-    // that may be within the layer's thickness h of the face: DiskBlock's predicted contacts read
-    // the exact penetration and triangle of the clear nodes within h/4
-    // (DiskBlock::kAnticipatedContactFraction), so the results are those of a full query.
+    // that may be within h/4 of the face: DiskBlock's predicted contacts read the exact
+    // penetration and triangle of the clear nodes within h/4 (DiskBlock::kAnticipatedContactFraction,
+    // which asserts this covers it), so the results are those of a full query.
     options.cull_outside_nodes = true;
-    options.exact_clearance_m = law.getThickness();
+    options.exact_clearance_m = kExactClearanceFraction * law.getThickness();
     contacts_.push_back({contact.name, contact.disk, cartilage.body, cartilage.layer, law, options});
   }
   for (const model::DiskLigament& ligament : model.disk_ligaments) {

@@ -58,6 +58,11 @@ struct DiskLigamentPair {
 
 class DiskSet {
  public:
+  /// The contacts' exact clearance (fem::EfContactOptions::exact_clearance_m) as a fraction of
+  /// the layer's thickness h: the band of clear nodes whose penetration and triangle the coupled
+  /// step's predicted contacts read (integrate/DiskBlock::kAnticipatedContactFraction, h/4).
+  static constexpr double kExactClearanceFraction = 0.25;
+
   /// Builds the disks of `model` (which must have passed the loader's checks). A disk surface
   /// node that starts inside a layer it contacts is moved onto the layer's articular face (the
   /// disk then starts touching, stress-free; a tet that this inverts is an InputError naming it).
