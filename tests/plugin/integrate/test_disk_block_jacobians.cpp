@@ -1,7 +1,8 @@
 // The coupled step's matrix blocks against central finite differences of its residuals: the disk
 // block A = ∂r_v/∂v (material tangent, elastic-foundation contact and its damping, mass), the
 // coupling E = ∂r_u/∂v (the disk's reaction on the mandible through Simbody's mass matrix) and
-// B = ∂r_v/∂u (the contact forces' response to the mandible's motion).
+// B = ∂r_v/∂u (the contact forces' response to the mandible's motion), both from full evaluations
+// of the perturbed states and, as the stepper forms it, from their linearised evaluations.
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -85,6 +86,20 @@ TEST_P(DiskBlockJacobians, MatrixBlocksMatchFiniteDifferencesOfTheCoupledResidua
     block.setBorderColumn(trial, j, du, kStep);
   }
   const Eigen::MatrixXd B = block.getBorderB(0);
+  // The stepper's B: the same columns with the perturbed states' disk forces expanded from the
+  // iterate's evaluation (DiskForces::setLinearized), which the trial must hold.
+  calcResiduals(jaw, &block, state_n, u_base, v, &trial);
+  disks.setLinearized(trial, true);
+  for (int j = 0; j < u.size(); ++j) {
+    SimTK::Vector u_plus = u_base;
+    const double du = 1e-7;
+    u_plus[j] += du;
+    calcResiduals(jaw, &block, state_n, u_plus, v, &trial);
+    ASSERT_TRUE(disks.getEvaluation(trial).linearized);
+    block.setBorderColumn(trial, j, du, kStep);
+  }
+  disks.setLinearized(trial, false);
+  const Eigen::MatrixXd B_linearized = block.getBorderB(0);
 
   // Central differences over the velocities of a few nodes in contact (top and bottom faces,
   // corners and middles) and over every rigid mobility.
@@ -123,6 +138,7 @@ TEST_P(DiskBlockJacobians, MatrixBlocksMatchFiniteDifferencesOfTheCoupledResidua
     const Residuals minus = calcResiduals(jaw, &block, state_n, u_minus, v, &trial);
     const Eigen::VectorXd dB = (plus.r_v[0] - minus.r_v[0]) / (2 * du);
     EXPECT_LT(jawsim::test::relativeError(B.col(j), dB), 1e-4) << "B column " << j;
+    EXPECT_LT(jawsim::test::relativeError(B_linearized.col(j), dB), 1e-4) << "linearised B column " << j;
     ++jawsim::test::derivativeChecksRun();
   }
   EXPECT_GT(E.norm(), 0);
