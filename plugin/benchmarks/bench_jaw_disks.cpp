@@ -35,8 +35,8 @@
 //   other_ms           per step, the rest of the opening's integration time (the stepper's own
 //                      work, and each output sample's realization and recording)
 //   contact_nodes_mean, contact_nodes_max   penetrating disk nodes per accepted step
-//   omp_threads        omp_get_max_threads(): each disk's assembly runs on min(this, 2) threads;
-//                      the two disks are factorised side by side on 2 threads whatever it is
+//   omp_threads        omp_get_max_threads(): each disk's assembly runs on min(this, 2) threads,
+//                      and the two disks are factorised and solved side by side when it is ≥ 2
 // Speed is reported, never enforced; on the shared 2-core machine run it alone.
 
 #include <algorithm>

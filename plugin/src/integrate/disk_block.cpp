@@ -203,11 +203,17 @@ void DiskBlock::beginMatrix(const SimTK::State& trial, double h, bool anticipate
   // each rigid body (the skull is Ground and has none), node by node: −h G ∂W/∂v_i with
   // ∂W/∂v_i = (moment; force) damping + h ∂W/∂x_i, G = M_r⁻¹ J_bᵀ.
   const disk::DiskSet& set = disks_.getDiskSet();
+  std::map<int, Eigen::MatrixXd> mobility;  // hG per body, formed once (empty for Ground)
+  const auto hGof = [&](int body) -> const Eigen::MatrixXd& {
+    auto found = mobility.find(body);
+    if (found == mobility.end()) found = mobility.emplace(body, h * calcBodyMobility(trial, body)).first;
+    return found->second;
+  };
   for (size_t c = 0; c < set.getContacts().size(); ++c) {
     const disk::DiskContactPair& pair = set.getContacts()[c];
     const fem::EfContactData& data = evaluation.contacts[c];
     if (data.num_contacts == 0) continue;
-    const Eigen::MatrixXd hG = h * calcBodyMobility(trial, pair.body);
+    const Eigen::MatrixXd& hG = hGof(pair.body);
     if (hG.size() == 0) continue;
     const disk::DiskBody& body = set.getDisks()[pair.disk];
     const Eigen::VectorXd& x = disks_.getNodePositions(trial, pair.disk);
@@ -227,7 +233,7 @@ void DiskBlock::beginMatrix(const SimTK::State& trial, double h, bool anticipate
   for (size_t l = 0; l < set.getLigaments().size(); ++l) {
     const disk::DiskLigamentPair& pair = set.getLigaments()[l];
     if (pair.ligament.anchor_frame == fem::LigamentAnchorFrame::kWorld) continue;
-    const Eigen::MatrixXd hG = h * calcBodyMobility(trial, pair.body);
+    const Eigen::MatrixXd& hG = hGof(pair.body);
     if (hG.size() == 0) continue;
     const fem::NodeLigamentData& data = evaluation.ligaments[l];
     const std::vector<int>& nodes = pair.ligament.attachment.getNodes();

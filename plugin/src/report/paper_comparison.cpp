@@ -58,31 +58,27 @@ std::vector<PaperRow> comparePaperFigures(const std::vector<LabelledMetrics>& ru
               [](const RunMetrics& m) { return 1e3 * m.final_gap_m; });
   addTaskRows(&rows, runs, "max opening gap [mm]", {"open", 30, "30 (in vivo 44-51)"}, false,
               [](const RunMetrics& m) { return 1e3 * m.max_gap_m; });
-  for (const TaskFigure& task : kVonMises) {
-    addTaskRows(&rows, runs, "peak disk von Mises [kPa]", task, true,
-                [](const RunMetrics& m) { return 1e-3 * m.getPeakVonMises(); });
-  }
-  for (const TaskFigure& task : kPrincipal) {
-    addTaskRows(&rows, runs, "peak disk max principal [kPa]", task, true,
-                [](const RunMetrics& m) { return 1e-3 * m.getPeakMaxPrincipal(); });
-  }
-  // The paper's figures read off nodal colour maps: the same peaks over the nodal averages.
-  for (const TaskFigure& task : kVonMises) {
-    addTaskRows(&rows, runs, "peak nodal von Mises [kPa]", task, true,
-                [](const RunMetrics& m) { return 1e-3 * m.getPeakNodalVonMises(); });
-  }
-  for (const TaskFigure& task : kPrincipal) {
-    addTaskRows(&rows, runs, "peak nodal max principal [kPa]", task, true,
-                [](const RunMetrics& m) { return 1e-3 * m.getPeakNodalMaxPrincipal(); });
-  }
-  for (const TaskFigure& task : kVonMises) {
-    addTaskRows(&rows, runs, "P90 element von Mises, last frame [kPa]", {task.task, task.paper, task.paper_text + " (peak)"},
-                true, [](const RunMetrics& m) { return 1e-3 * m.getP90VonMises(); });
-  }
-  for (const TaskFigure& task : kPrincipal) {
-    addTaskRows(&rows, runs, "P90 element max principal, last frame [kPa]",
-                {task.task, task.paper, task.paper_text + " (peak)"}, true,
-                [](const RunMetrics& m) { return 1e-3 * m.getP90MaxPrincipal(); });
+  // Each disk stress measure against the paper's peaks: the element peaks, the peaks of the nodal
+  // averages (the paper's figures are nodal colour maps) and the last frame's element P90.
+  struct StressFigure {
+    const char* figure;
+    const std::vector<TaskFigure>& paper;
+    const char* paper_suffix;
+    double (RunMetrics::*value)() const;  // [Pa]
+  };
+  const StressFigure stress_figures[] = {
+      {"peak disk von Mises [kPa]", kVonMises, "", &RunMetrics::getPeakVonMises},
+      {"peak disk max principal [kPa]", kPrincipal, "", &RunMetrics::getPeakMaxPrincipal},
+      {"peak nodal von Mises [kPa]", kVonMises, "", &RunMetrics::getPeakNodalVonMises},
+      {"peak nodal max principal [kPa]", kPrincipal, "", &RunMetrics::getPeakNodalMaxPrincipal},
+      {"P90 element von Mises, last frame [kPa]", kVonMises, " (peak)", &RunMetrics::getP90VonMises},
+      {"P90 element max principal, last frame [kPa]", kPrincipal, " (peak)", &RunMetrics::getP90MaxPrincipal},
+  };
+  for (const StressFigure& stress : stress_figures) {
+    for (const TaskFigure& task : stress.paper) {
+      addTaskRows(&rows, runs, stress.figure, {task.task, task.paper, task.paper_text + stress.paper_suffix}, true,
+                  [&stress](const RunMetrics& m) { return 1e-3 * (m.*stress.value)(); });
+    }
   }
   for (const std::string task : {"open", "protrude", "clench"}) {
     addTaskRows(&rows, runs, "peak contact pressure / peak max principal", {task, 10, "~10"}, true,

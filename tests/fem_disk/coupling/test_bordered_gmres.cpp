@@ -143,6 +143,7 @@ TEST(BorderedGmres, ConvergesToTheNewSystemWithAStalePreconditioner) {
   const System stale = makeSystem(0.0);
   BorderedSolver solver(2);
   factorizeAt(stale, &solver);
+  std::vector<int> iterations;
   for (const double change : {0.01, 0.1}) {
     SCOPED_TRACE(change);
     const System current = makeSystem(change);
@@ -162,7 +163,10 @@ TEST(BorderedGmres, ConvergesToTheNewSystemWithAStalePreconditioner) {
     EXPECT_GT(report.iterations, 1);
     EXPECT_LE(report.iterations, change < 0.05 ? 6 : 12);
     EXPECT_LT((stack(x, y) - expected).norm(), 1e-8 * expected.norm());
+    iterations.push_back(report.iterations);
   }
+  ASSERT_EQ(iterations.size(), 2u);
+  EXPECT_LT(iterations[0], iterations[1]);
 }
 
 TEST(BorderedGmres, ReportsASolveThatRunsOutOfIterations) {

@@ -109,8 +109,8 @@ class DiskBlock {
   static constexpr double kGmresTolerance = 1e-6;
   static constexpr int kGmresMaxIterations = 12;
   /// A solve that took more GMRES iterations than this has the next matrix factorised: the
-  /// factorisation and its border cost about as much as this many iterations (measured on the
-  /// anatomical disks, models/README.md).
+  /// factorisation and its border cost about as much as 12–14 iterations, and this threshold gave
+  /// the lowest total (measured on the anatomical disks, docs/coupling.md).
   static constexpr int kRefactorAfterIterations = 8;
 
   /// The disk and element of the last residual's first inverted element, or −1.
