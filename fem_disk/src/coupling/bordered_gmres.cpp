@@ -29,13 +29,13 @@ void checkShapes(const BorderedMatrix& K) {
 
 /// z = K̂⁻¹ v through the preconditioner's bordered solve.
 void applyPreconditioner(BorderedSolver& preconditioner, const std::vector<Eigen::Index>& offsets,
-                         const Eigen::VectorXd& v, Eigen::VectorXd* z) {
+                         const Eigen::VectorXd& v, Eigen::VectorXd* z, bool single_precision) {
   const size_t blocks = offsets.size() - 1;
   std::vector<Eigen::VectorXd> f(blocks), x;
   for (size_t i = 0; i < blocks; ++i) f[i] = v.segment(offsets[i], offsets[i + 1] - offsets[i]);
   const Eigen::VectorXd g = v.tail(v.size() - offsets.back());
   Eigen::VectorXd y;
-  preconditioner.solve(f, g, &x, &y);
+  preconditioner.solve(f, g, &x, &y, single_precision);
   z->resize(v.size());
   for (size_t i = 0; i < blocks; ++i) z->segment(offsets[i], offsets[i + 1] - offsets[i]) = x[i];
   z->tail(y.size()) = y;
@@ -83,7 +83,7 @@ BorderedGmresReport solveBorderedByGmres(const BorderedMatrix& K, BorderedSolver
   BorderedGmresReport report;
   const int max_iterations = options.max_iterations;
   std::vector<Eigen::VectorXd> basis(1);  // V: orthonormal basis of the Krylov space of K̂⁻¹K
-  applyPreconditioner(preconditioner, offsets, b, &basis[0]);
+  applyPreconditioner(preconditioner, offsets, b, &basis[0], options.single_precision_preconditioner);
   const double initial = basis[0].norm();
   Eigen::VectorXd solution = Eigen::VectorXd::Zero(b.size());
   if (initial > 0 && std::isfinite(initial)) {
@@ -96,7 +96,7 @@ BorderedGmresReport solveBorderedByGmres(const BorderedMatrix& K, BorderedSolver
     int k = 0;
     while (k < max_iterations) {
       multiplyBordered(K, basis[k], &product);
-      applyPreconditioner(preconditioner, offsets, product, &w);
+      applyPreconditioner(preconditioner, offsets, product, &w, options.single_precision_preconditioner);
       // Modified Gram–Schmidt (twice would only matter past tens of iterations).
       for (int i = 0; i <= k; ++i) {
         hessenberg(i, k) = basis[i].dot(w);

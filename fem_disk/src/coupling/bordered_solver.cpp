@@ -93,7 +93,7 @@ void BorderedSolver::setBorder(const Eigen::SparseMatrix<double>& B, const Eigen
 }
 
 void BorderedSolver::solve(const std::vector<Eigen::VectorXd>& f, const Eigen::VectorXd& g,
-                           std::vector<Eigen::VectorXd>* x, Eigen::VectorXd* y) {
+                           std::vector<Eigen::VectorXd>* x, Eigen::VectorXd* y, bool single_precision_blocks) {
   JAWSIM_ASSERT(bordered_ && f.size() == blocks_.size() && g.size() == C_size_);
   x->resize(blocks_.size());
   const int num_blocks = numBlocks();
@@ -101,7 +101,11 @@ void BorderedSolver::solve(const std::vector<Eigen::VectorXd>& f, const Eigen::V
 #pragma omp parallel for num_threads(threads) schedule(static, 1) if (threads > 1)
   for (int i = 0; i < num_blocks; ++i) {
     JAWSIM_ASSERT(f[i].size() == blocks_[i].n);
-    blocks_[i].cholmod->solve(f[i], &(*x)[i]);
+    if (single_precision_blocks) {
+      blocks_[i].cholmod->solveSinglePrecision(f[i], &(*x)[i]);
+    } else {
+      blocks_[i].cholmod->solve(f[i], &(*x)[i]);
+    }
   }
   Eigen::VectorXd reduced = g;
   if (C_size_ > 0) {

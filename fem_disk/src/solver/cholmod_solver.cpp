@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <mutex>
 #include <stdexcept>
+#include <vector>
 
 #include <cholmod.h>
 
@@ -13,6 +14,7 @@
 #endif
 
 #include "jawsim/fem_disk/core/error.h"
+#include "supernodal_solve.h"
 
 namespace jawsim::fem {
 namespace {
@@ -60,6 +62,9 @@ struct CholmodSolver::Impl {
   cholmod_dense* block_workspace_y = nullptr;
   cholmod_dense* block_workspace_e = nullptr;
   int failed_column = -1;
+  Eigen::VectorXd permuted;              // the supernodal solves' workspace [n]
+  std::vector<float> single_values;      // L->x in float [L->xsize], made by the first solveSinglePrecision
+  bool single_values_current = false;   // false from each factorisation until then
 
   Impl() {
     useSingleThreadedBlas();
@@ -118,6 +123,7 @@ CholmodSolver::~CholmodSolver() = default;
 
 void CholmodSolver::analyzePattern(const SparseMatrix& upper) {
   cholmod_free_factor(&impl_->factor, &impl_->common);
+  impl_->single_values_current = false;
   cholmod_sparse A = Impl::view(upper);
   const SerialOpenMpScope serial;
   impl_->factor = cholmod_analyze(&A, &impl_->common);
@@ -133,6 +139,7 @@ bool CholmodSolver::factorize(const SparseMatrix& upper) {
   cholmod_sparse A = Impl::view(upper);
   const SerialOpenMpScope serial;
   cholmod_factorize(&A, impl_->factor, &impl_->common);
+  impl_->single_values_current = false;
   if (impl_->common.status == CHOLMOD_NOT_POSDEF) {
     impl_->failed_column = static_cast<int>(impl_->factor->minor);
     return false;
@@ -170,6 +177,22 @@ void CholmodSolver::solve(const Eigen::MatrixXd& b, Eigen::MatrixXd* x) {
                                 &impl_->block_workspace_y, &impl_->block_workspace_e, &impl_->common);
   if (!ok) throw std::runtime_error("CHOLMOD solve failed (status " + std::to_string(impl_->common.status) + ")");
   *x = Eigen::Map<const Eigen::MatrixXd>(static_cast<const double*>(impl_->block_solution->x), b.rows(), b.cols());
+}
+
+void CholmodSolver::solveSinglePrecision(const Eigen::VectorXd& b, Eigen::VectorXd* x) {
+  JAWSIM_ASSERT(impl_->factor != nullptr && impl_->failed_column < 0);
+  JAWSIM_ASSERT(static_cast<size_t>(b.size()) == impl_->factor->n);
+  const cholmod_factor* L = impl_->factor;
+  if (!internal::isSupernodalLlt(L)) {  // a simplicial factor (small matrices): the exact solve
+    solve(b, x);
+    return;
+  }
+  if (!impl_->single_values_current) {
+    const double* values = static_cast<const double*>(L->x);
+    impl_->single_values.assign(values, values + L->xsize);
+    impl_->single_values_current = true;
+  }
+  internal::solveSupernodalSinglePrecision(L, impl_->single_values.data(), b, x, &impl_->permuted);
 }
 
 bool CholmodSolver::isAnalyzed() const { return impl_->factor != nullptr; }

@@ -388,6 +388,7 @@ bool DiskBlock::solve(const std::vector<Eigen::VectorXd>& r_v, const Eigen::Vect
     fem::BorderedGmresOptions options;
     options.relative_tolerance = kGmresTolerance;
     options.max_iterations = kGmresMaxIterations;
+    options.single_precision_preconditioner = kSinglePrecisionPreconditioner;
     const fem::BorderedGmresReport report = fem::solveBorderedByGmres(K, solver_, f, -r_u, dv, du, options);
     ++gmres_solves_;
     gmres_iterations_ += report.iterations;

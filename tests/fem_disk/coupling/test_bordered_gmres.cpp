@@ -169,6 +169,69 @@ TEST(BorderedGmres, ConvergesToTheNewSystemWithAStalePreconditioner) {
   EXPECT_LT(iterations[0], iterations[1]);
 }
 
+// A block with 3 coupled unknowns per grid point, like an elastic body's, large enough that
+// CHOLMOD factorises it supernodally (the single-precision path needs that).
+SparseMatrix vectorGridBlock(int n, double stiffness, double mass) {
+  const SparseMatrix scalar = gridBlock(n, stiffness, mass);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int c = 0; c < scalar.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(scalar, c); it; ++it) {
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          if (3 * it.row() + i <= 3 * c + j) entries.emplace_back(3 * it.row() + i, 3 * c + j, (i == j ? 1.0 : 0.2) * it.value());
+        }
+      }
+    }
+  }
+  SparseMatrix A(3 * scalar.rows(), 3 * scalar.cols());
+  A.setFromTriplets(entries.begin(), entries.end());
+  A.makeCompressed();
+  return A;
+}
+
+TEST(BorderedGmres, ConvergesAsWellWithASinglePrecisionPreconditioner) {
+  const auto makeLarge = [](double change) {
+    System s = makeSystem(change);
+    s.A = {vectorGridBlock(10, 1.0 + change, 0.1 * (1 + 3 * change)), vectorGridBlock(9, 2.0 * (1 - change), 0.2)};
+    for (size_t i = 0; i < s.A.size(); ++i) {
+      const Eigen::Index n = s.A[i].rows(), m = s.C.rows();
+      s.B[i] = randomMatrix(n, m, 10 + i, 0.05) + change * randomMatrix(n, m, 20 + i, 0.05);
+      s.E[i] = randomMatrix(m, n, 30 + i, 0.05) + change * randomMatrix(m, n, 40 + i, 0.05);
+    }
+    return s;
+  };
+  const System stale = makeLarge(0.0);
+  BorderedSolver solver(2);
+  factorizeAt(stale, &solver);
+  const System current = makeLarge(0.05);
+  const RightHandSide b = makeRightHandSide(current);
+  BorderedGmresOptions options;
+  options.relative_tolerance = 1e-10;
+  std::vector<Eigen::VectorXd> x_double, x_single;
+  Eigen::VectorXd y_double, y_single;
+  const BorderedGmresReport exact = solveBorderedByGmres(current.view(), solver, b.f, b.g, &x_double, &y_double, options);
+  options.single_precision_preconditioner = true;
+  const BorderedGmresReport single = solveBorderedByGmres(current.view(), solver, b.f, b.g, &x_single, &y_single, options);
+  ASSERT_TRUE(exact.converged);
+  ASSERT_TRUE(single.converged);
+  EXPECT_GT(single.iterations, 1);
+  EXPECT_LE(single.iterations, exact.iterations + 1);
+  // The true residual, in double: the float factors change the path, not the answer.
+  const Eigen::VectorXd rhs = stack(b.f, b.g);
+  Eigen::VectorXd product;
+  multiplyBordered(current.view(), stack(x_single, y_single), &product);
+  EXPECT_LT((product - rhs).norm(), 1e-8 * rhs.norm());
+  EXPECT_LT((stack(x_single, y_single) - stack(x_double, y_double)).norm(), 1e-8 * stack(x_double, y_double).norm());
+  // ...and the preconditioner really was the float one: its solves differ from the double ones.
+  std::vector<Eigen::VectorXd> p_double, p_single;
+  Eigen::VectorXd q_double, q_single;
+  solver.solve(b.f, b.g, &p_double, &q_double);
+  solver.solve(b.f, b.g, &p_single, &q_single, true);
+  const double difference = (stack(p_single, q_single) - stack(p_double, q_double)).norm() / stack(p_double, q_double).norm();
+  EXPECT_GT(difference, 1e-12);
+  EXPECT_LT(difference, 1e-5);
+}
+
 TEST(BorderedGmres, ReportsASolveThatRunsOutOfIterations) {
   const System stale = makeSystem(0.0);
   BorderedSolver solver(2);

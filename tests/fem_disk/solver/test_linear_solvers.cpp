@@ -82,6 +82,67 @@ TEST(CholmodSolver, SolvesManyColumnsAtOnceLikeOneByOne) {
   EXPECT_EQ(X.cols(), 0);
 }
 
+// A block of 3 coupled unknowns per grid point, like an elastic body's: CHOLMOD's automatic
+// choice makes its factor supernodal.
+SparseMatrix vectorGridMatrix(int n) {
+  const SparseMatrix scalar = gridMatrix(n, 0.5);
+  std::vector<Eigen::Triplet<double>> entries;
+  for (int c = 0; c < scalar.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(scalar, c); it; ++it) {
+      for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) {
+          if (3 * it.row() + i > 3 * c + j) continue;  // upper triangle
+          const double coupling = i == j ? 1.0 : 0.2;
+          entries.emplace_back(3 * it.row() + i, 3 * c + j, coupling * it.value());
+        }
+      }
+    }
+  }
+  SparseMatrix A(3 * scalar.rows(), 3 * scalar.cols());
+  A.setFromTriplets(entries.begin(), entries.end());
+  A.makeCompressed();
+  return A;
+}
+
+TEST(CholmodSolver, SolvesInSinglePrecisionToFloatRounding) {
+  const SparseMatrix A = vectorGridMatrix(10);
+  CholmodSolver solver;
+  solver.analyzePattern(A);
+  ASSERT_TRUE(solver.factorize(A));
+  ASSERT_TRUE(solver.isSupernodal());  // else the single-precision path is not exercised
+  const Eigen::VectorXd b = randomVector(A.rows(), 3);
+  Eigen::VectorXd exact, approximate;
+  solver.solve(b, &exact);
+  solver.solveSinglePrecision(b, &approximate);
+  const double error = (approximate - exact).norm() / exact.norm();
+  // Float rounding of L (2⁻²⁴ ≈ 6e-8) times a modest condition number; an indexing error in the
+  // supernodal loops would be O(1), and a double-precision solve ~1e-15.
+  EXPECT_LT(error, 1e-5);
+  EXPECT_GT(error, 1e-12);
+  // Refactorised with new values: the float copy follows the new factor.
+  const SparseMatrix A2 = SparseMatrix(3.0 * A);
+  ASSERT_TRUE(solver.factorize(A2));
+  solver.solveSinglePrecision(b, &approximate);
+  EXPECT_LT((3.0 * approximate - exact).norm(), 1e-5 * exact.norm());
+  // In place (x the same vector as b).
+  Eigen::VectorXd in_place = b;
+  solver.solveSinglePrecision(in_place, &in_place);
+  EXPECT_EQ(in_place, approximate);
+}
+
+TEST(CholmodSolver, SolvesASimplicialFactorExactlyWhenAskedForSinglePrecision) {
+  const SparseMatrix A = gridMatrix(4, 0.5);
+  CholmodSolver solver;
+  solver.analyzePattern(A);
+  ASSERT_TRUE(solver.factorize(A));
+  ASSERT_FALSE(solver.isSupernodal());
+  const Eigen::VectorXd b = randomVector(A.rows(), 4);
+  Eigen::VectorXd exact, approximate;
+  solver.solve(b, &exact);
+  solver.solveSinglePrecision(b, &approximate);
+  EXPECT_EQ(approximate, exact);
+}
+
 TEST(CholmodSolver, ReportsANonPositiveDefiniteMatrix) {
   const SparseMatrix A = gridMatrix(5, -2.7);  // spectrum spans zero: indefinite
   CholmodSolver solver;

@@ -33,6 +33,10 @@ struct BorderedGmresOptions {
   double relative_tolerance = 1e-10;
   /// Iterations (each one K product and one K̂⁻¹ solve) before giving up (no restart).
   int max_iterations = 20;
+  /// Apply K̂⁻¹ with single-precision copies of the blocks' factors (half the memory traffic of
+  /// the triangular solves; K̂⁻¹ then carries a relative rounding of ~1e-7·cond(Â), which GMRES
+  /// absorbs like any other preconditioner error). Products with K and the Krylov basis stay double.
+  bool single_precision_preconditioner = false;
 };
 
 struct BorderedGmresReport {

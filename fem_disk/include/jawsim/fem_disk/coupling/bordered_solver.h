@@ -73,8 +73,10 @@ class BorderedSolver {
 
   /// Solves the bordered system for one right-hand side (f_i: n_i per block, g: m) with the
   /// current factors and border (the blocks on up to two threads).
+  /// With `single_precision_blocks` the blocks' triangular solves read a float copy of their
+  /// factors (CholmodSolver::solveSinglePrecision): an approximate inverse, for preconditioning.
   void solve(const std::vector<Eigen::VectorXd>& f, const Eigen::VectorXd& g, std::vector<Eigen::VectorXd>* x,
-             Eigen::VectorXd* y);
+             Eigen::VectorXd* y, bool single_precision_blocks = false);
   /// One block.
   void solve(const Eigen::VectorXd& f, const Eigen::VectorXd& g, Eigen::VectorXd* x, Eigen::VectorXd* y);
 

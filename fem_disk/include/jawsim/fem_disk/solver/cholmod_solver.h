@@ -31,6 +31,12 @@ class CholmodSolver {
   /// then runs on BLAS-3 blocks), cheaper than a solve per column.
   void solve(const Eigen::MatrixXd& B, Eigen::MatrixXd* X);
 
+  /// x ≈ A⁻¹ b through a single-precision copy of the last factorisation's L (made on the first
+  /// call after each `factorize`): the solve streams half the bytes, and its relative error is
+  /// about 1e-7 · cond(A) instead of 1e-16 · cond(A). Meant for preconditioning (it is a fixed
+  /// linear map up to that rounding). A simplicial factor (small matrices) is solved exactly.
+  void solveSinglePrecision(const Eigen::VectorXd& b, Eigen::VectorXd* x);
+
   /// Whether `analyzePattern` has run.
   bool isAnalyzed() const;
   /// The 0-based column at which the last `factorize` found A not positive definite; −1 after

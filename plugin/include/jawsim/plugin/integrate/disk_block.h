@@ -108,6 +108,9 @@ class DiskBlock {
   /// update is then the direct solve's to about this fraction.
   static constexpr double kGmresTolerance = 1e-6;
   static constexpr int kGmresMaxIterations = 12;
+  /// The preconditioner's triangular solves read float copies of the factors (half the bytes;
+  /// the same GMRES iteration counts on the anatomical opening, docs/coupling.md).
+  static constexpr bool kSinglePrecisionPreconditioner = true;
   /// A solve that took more GMRES iterations than this has the next matrix factorised: the
   /// factorisation and its border cost about as much as 12–14 iterations, and this threshold gave
   /// the lowest total (measured on the anatomical disks, docs/coupling.md).
