@@ -396,17 +396,33 @@ TEST(EfContact, MotionCullingIsExactAndSkipsFarNodes) {
   cold_options.warm_start = false;
   EfContactData warm, warm_shared;
   RigidPose pose;
-  int queries = 0, contacts = 0;
+  int queries = 0, contacts = 0, left_contact = 0;
+  std::vector<unsigned char> last_contact(static_cast<size_t>(count), 0);
   for (int s = 0; s < 30; ++s) {
     for (int k = 0; k < 3 * count; ++k) x[k] += step(rng);
     pose.translation += Eigen::Vector3d(step(rng), step(rng), step(rng));
     pose.rotation = Eigen::AngleAxisd(0.01 * s, Eigen::Vector3d(0, 0, 1)).toRotationMatrix();
     EfContactData cold;
-    calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), EfContactOptions(), &warm);
-    calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), cold_options, &cold);
+    // Velocities into the layer, so damping blocks are written too; one step without Jacobians
+    // in between. The reused data zeroes only the blocks it wrote: nodes that left the contact
+    // must read zero like a fresh evaluation's.
+    const Eigen::VectorXd v = -0.01 * x;
+    if (s == 15) {
+      EfContactOptions no_jacobians;
+      no_jacobians.compute_jacobians = false;
+      calcEfContact(layer, law, nodes, pose, x, v, RigidTwist(), no_jacobians, &warm);
+      ASSERT_TRUE(warm.node_stiffness.empty());
+      no_jacobians.area_mode = EfAreaMode::kSharedPenetrating;  // the same history for both
+      calcEfContact(layer, law, nodes, pose, x, v, RigidTwist(), no_jacobians, &warm_shared);
+    }
+    calcEfContact(layer, law, nodes, pose, x, v, RigidTwist(), EfContactOptions(), &warm);
+    calcEfContact(layer, law, nodes, pose, x, v, RigidTwist(), cold_options, &cold);
     ASSERT_EQ(warm.in_contact, cold.in_contact) << "step " << s;
     ASSERT_EQ(warm.force, cold.force) << "step " << s;
     ASSERT_EQ(warm.node_stiffness, cold.node_stiffness) << "step " << s;
+    ASSERT_EQ(warm.node_body_stiffness, cold.node_body_stiffness) << "step " << s;
+    ASSERT_EQ(warm.node_damping, cold.node_damping) << "step " << s;
+    ASSERT_EQ(warm.node_body_damping, cold.node_body_damping) << "step " << s;
     ASSERT_EQ(cold.num_queries, count);
     for (int i = 0; i < count; ++i) {
       const size_t k = static_cast<size_t>(i);
@@ -422,14 +438,17 @@ TEST(EfContact, MotionCullingIsExactAndSkipsFarNodes) {
     EfContactOptions shared = EfContactOptions(), shared_cold = cold_options;
     shared.area_mode = shared_cold.area_mode = EfAreaMode::kSharedPenetrating;
     EfContactData cold_shared;
-    calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), shared, &warm_shared);
-    calcEfContact(layer, law, nodes, pose, x, Eigen::VectorXd(), RigidTwist(), shared_cold, &cold_shared);
+    calcEfContact(layer, law, nodes, pose, x, v, RigidTwist(), shared, &warm_shared);
+    calcEfContact(layer, law, nodes, pose, x, v, RigidTwist(), shared_cold, &cold_shared);
     ASSERT_EQ(warm_shared.in_contact, cold_shared.in_contact) << "step " << s;
     ASSERT_EQ(warm_shared.queried, warm.queried) << "step " << s;
     ASSERT_EQ(warm_shared.penetration_m, warm.penetration_m) << "step " << s;
     queries += warm.num_queries;
     contacts += warm.num_contacts;
+    for (size_t k = 0; k < last_contact.size(); ++k) left_contact += last_contact[k] && !warm.in_contact[k];
+    last_contact = warm.in_contact;
   }
+  EXPECT_GT(left_contact, 30);  // the case the partial reset must get right did occur
   EXPECT_GT(contacts, 30 * 20);
   EXPECT_LT(queries, 30 * count * 3 / 4);  // the far half and the clear near nodes are mostly culled
 }

@@ -98,6 +98,7 @@ struct EfContactOptions {
   /// Nodes farther than this from the articular face are not in contact and not queried further
   /// [m]; ≤ 0 means 2 h (twice the law's thickness). Penetrations up to it are resolved.
   double search_distance_m = 0;
+  /// The per-node Jacobian blocks; false leaves those arrays of the data empty.
   bool compute_jacobians = true;
   /// Reuse the previous evaluation's data (same layer, same nodes) to go faster; the answer does
   /// not depend on it (exact queries), only the speed:
@@ -175,6 +176,9 @@ struct EfContactData {
   /// elsewhere.
   std::vector<unsigned char> rim_feature;
   const void* layer_identity = nullptr;
+  /// The nodes whose force and Jacobian blocks the last evaluation wrote (in contact): the next
+  /// one zeroes only those, not the whole [54N] arrays (most of a surface is clear of a layer).
+  std::vector<int> written_nodes;
 
   /// 6×3 ∂(F, M)/∂x_i of the body wrench w.r.t. node i: [−J_i; −[r_i]× J_i + [f_i]×].
   /// (Derived on demand from the stored blocks; requires the positions of the last evaluation.)
