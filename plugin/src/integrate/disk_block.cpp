@@ -20,6 +20,16 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// Position of A(row, col), row ≤ col, in the values of an upper-triangular pattern (sorted rows).
+int findEntry(const fem::SparseMatrix& A, int row, int col) {
+  const int* begin = A.innerIndexPtr() + A.outerIndexPtr()[col];
+  const int* end = A.innerIndexPtr() + A.outerIndexPtr()[col + 1];
+  const int* it = std::lower_bound(begin, end, row);
+  // The disk's pattern holds every attachment's node pairs (FemModelOptions::coupled_node_groups).
+  JAWSIM_ASSERT(it != end && *it == row);
+  return static_cast<int>(it - A.innerIndexPtr());
+}
+
 Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
   Eigen::Matrix3d s;
   s << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
@@ -43,10 +53,27 @@ DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForce
     for (int c = 0; c < fem.numDofs(); ++c) {
       // Upper storage, sorted rows: the diagonal is the last entry of its column.
       diagonal[c] = pattern.outerIndexPtr()[c + 1] - 1;
-      JAWSIM_ASSERT(pattern.innerIndexPtr()[diagonal[c]] == c);
+      // addContactBlocks relies on it: a node's own block ends each of its three columns.
+      for (int row = c - c % 3; row <= c; ++row) JAWSIM_ASSERT(pattern.innerIndexPtr()[diagonal[c] - (c - row)] == row);
     }
     diagonal_.push_back(std::move(diagonal));
     solver_.analyzePattern(pattern, static_cast<int>(matrix_.size()) - 1);
+  }
+  for (const disk::DiskLigamentPair& pair : disks.getDiskSet().getLigaments()) {
+    const fem::SparseMatrix& A = matrix_[static_cast<size_t>(pair.disk)];
+    const std::vector<int>& nodes = pair.ligament.attachment.getNodes();
+    std::vector<int> entries;
+    for (int a : nodes) {
+      for (int i = 0; i < 3; ++i) {
+        for (int b : nodes) {
+          for (int j = 0; j < 3; ++j) {
+            const int row = 3 * a + i, col = 3 * b + j;
+            if (row <= col) entries.push_back(findEntry(A, row, col));
+          }
+        }
+      }
+    }
+    ligament_entries_.push_back(std::move(entries));
   }
   tangent_x_.resize(numDisks());
   border_B_.resize(numDisks());
@@ -249,10 +276,14 @@ void DiskBlock::addContactBlocks(int disk, const SimTK::State& trial, const disk
                                  double h, bool anticipate) {
   const disk::DiskSet& set = disks_.getDiskSet();
   const disk::DiskBody& body = set.getDisks()[disk];
-  fem::SparseMatrix& A = matrix_[disk];
+  double* a = matrix_[disk].valuePtr();
+  const std::vector<int>& diagonal = diagonal_[disk];
+  // A node's own 3×3 block: in column 3n + c its rows 3n … 3n + c are the column's last c + 1
+  // entries (sorted rows; the node's block is in the pattern and nothing lies between).
   const auto addBlock = [&](int node, const Eigen::Matrix3d& block) {
     for (int col = 0; col < 3; ++col) {
-      for (int row = 0; row <= col; ++row) A.coeffRef(3 * node + row, 3 * node + col) += block(row, col);
+      const int last = diagonal[3 * node + col];
+      for (int row = 0; row <= col; ++row) a[last - (col - row)] += block(row, col);
     }
   };
   for (size_t c = 0; c < set.getContacts().size(); ++c) {
@@ -284,19 +315,19 @@ void DiskBlock::addContactBlocks(int disk, const SimTK::State& trial, const disk
 
 void DiskBlock::addLigamentBlocks(int disk, const disk::DiskEvaluation& evaluation, double h) {
   const disk::DiskSet& set = disks_.getDiskSet();
-  fem::SparseMatrix& A = matrix_[disk];
+  double* values = matrix_[disk].valuePtr();
   for (size_t l = 0; l < set.getLigaments().size(); ++l) {
     const disk::DiskLigamentPair& pair = set.getLigaments()[l];
     if (pair.disk != disk) continue;
     const fem::NodeLigamentData& data = evaluation.ligaments[l];
     const Eigen::MatrixXd block = -h * h * data.node_node_jacobian - h * data.node_node_damping;
     const std::vector<int>& nodes = pair.ligament.attachment.getNodes();
+    const int* entry = ligament_entries_[l].data();  // the order of the constructor's loops
     for (size_t a = 0; a < nodes.size(); ++a) {
-      for (size_t b = 0; b < nodes.size(); ++b) {
-        for (int i = 0; i < 3; ++i) {
+      for (int i = 0; i < 3; ++i) {
+        for (size_t b = 0; b < nodes.size(); ++b) {
           for (int j = 0; j < 3; ++j) {
-            const int row = 3 * nodes[a] + i, col = 3 * nodes[b] + j;
-            if (row <= col) A.coeffRef(row, col) += block(3 * a + i, 3 * b + j);
+            if (3 * nodes[a] + i <= 3 * nodes[b] + j) values[*entry++] += block(3 * a + i, 3 * b + j);
           }
         }
       }

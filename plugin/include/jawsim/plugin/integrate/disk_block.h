@@ -156,6 +156,9 @@ class DiskBlock {
   std::vector<fem::SparseMatrix> damping_stiffness_;
   std::vector<fem::SparseMatrix> matrix_;       ///< [disks] A
   std::vector<std::vector<int>> diagonal_;      ///< [disks][3N] value positions of A's diagonal
+  /// [ligaments][(3k)² upper entries] value positions in A of each ligament's node-node block (k
+  /// attachment nodes; row-major over (a, i, b, j), entries with row ≤ col only), found once.
+  std::vector<std::vector<int>> ligament_entries_;
   std::vector<Eigen::MatrixXd> border_B_;       ///< [disks] 3N × nu
   std::vector<Eigen::MatrixXd> border_E_;       ///< [disks] nu × 3N
   std::vector<Eigen::VectorXd> base_force_;     ///< [disks] f_ext at the iterate
