@@ -9,6 +9,7 @@
 #include <Eigen/Dense>
 
 #include "../../support/random_matrix.h"
+#include "../../support/vector_block.h"
 
 #include "jawsim/fem_disk/coupling/bordered_gmres.h"
 
@@ -37,7 +38,7 @@ SparseMatrix gridBlock(int n, double stiffness, double mass) {
   return A;
 }
 
-// Two blocks (125 and 216 unknowns) and a border of m = 6.
+// Two blocks (125 and 216 unknowns, or larger ones) and a border of m = 6.
 struct System {
   std::vector<SparseMatrix> A;
   std::vector<Eigen::MatrixXd> B, E;
@@ -72,10 +73,16 @@ struct System {
 };
 
 // `change` scales how far the system is from the one at change = 0 (stiffness, mass, border).
-System makeSystem(double change) {
+// `large`: blocks of 3000 and 2187 unknowns (3 per grid point), factorised supernodally.
+System makeSystem(double change, bool large = false) {
   System s;
   const int m = 6;
-  s.A = {gridBlock(5, 1.0 + change, 0.1 * (1 + 3 * change)), gridBlock(6, 2.0 * (1 - change), 0.2)};
+  if (large) {
+    s.A = {test::expandToThreeDofs(gridBlock(10, 1.0 + change, 0.1 * (1 + 3 * change))),
+           test::expandToThreeDofs(gridBlock(9, 2.0 * (1 - change), 0.2))};
+  } else {
+    s.A = {gridBlock(5, 1.0 + change, 0.1 * (1 + 3 * change)), gridBlock(6, 2.0 * (1 - change), 0.2)};
+  }
   for (size_t i = 0; i < s.A.size(); ++i) {
     const Eigen::Index n = s.A[i].rows();
     s.B.push_back(randomMatrix(n, m, 10 + i, 0.05) + change * randomMatrix(n, m, 20 + i, 0.05));
@@ -169,41 +176,11 @@ TEST(BorderedGmres, ConvergesToTheNewSystemWithAStalePreconditioner) {
   EXPECT_LT(iterations[0], iterations[1]);
 }
 
-// A block with 3 coupled unknowns per grid point, like an elastic body's, large enough that
-// CHOLMOD factorises it supernodally (the single-precision path needs that).
-SparseMatrix vectorGridBlock(int n, double stiffness, double mass) {
-  const SparseMatrix scalar = gridBlock(n, stiffness, mass);
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int c = 0; c < scalar.outerSize(); ++c) {
-    for (SparseMatrix::InnerIterator it(scalar, c); it; ++it) {
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-          if (3 * it.row() + i <= 3 * c + j) entries.emplace_back(3 * it.row() + i, 3 * c + j, (i == j ? 1.0 : 0.2) * it.value());
-        }
-      }
-    }
-  }
-  SparseMatrix A(3 * scalar.rows(), 3 * scalar.cols());
-  A.setFromTriplets(entries.begin(), entries.end());
-  A.makeCompressed();
-  return A;
-}
-
 TEST(BorderedGmres, ConvergesAsWellWithASinglePrecisionPreconditioner) {
-  const auto makeLarge = [](double change) {
-    System s = makeSystem(change);
-    s.A = {vectorGridBlock(10, 1.0 + change, 0.1 * (1 + 3 * change)), vectorGridBlock(9, 2.0 * (1 - change), 0.2)};
-    for (size_t i = 0; i < s.A.size(); ++i) {
-      const Eigen::Index n = s.A[i].rows(), m = s.C.rows();
-      s.B[i] = randomMatrix(n, m, 10 + i, 0.05) + change * randomMatrix(n, m, 20 + i, 0.05);
-      s.E[i] = randomMatrix(m, n, 30 + i, 0.05) + change * randomMatrix(m, n, 40 + i, 0.05);
-    }
-    return s;
-  };
-  const System stale = makeLarge(0.0);
+  const System stale = makeSystem(0.0, true);
   BorderedSolver solver(2);
   factorizeAt(stale, &solver);
-  const System current = makeLarge(0.05);
+  const System current = makeSystem(0.05, true);
   const RightHandSide b = makeRightHandSide(current);
   BorderedGmresOptions options;
   options.relative_tolerance = 1e-10;

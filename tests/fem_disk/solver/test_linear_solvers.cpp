@@ -8,6 +8,7 @@
 #include "jawsim/fem_disk/solver/cholmod_solver.h"
 #include "jawsim/fem_disk/solver/linear_system.h"
 #include "jawsim/fem_disk/solver/umfpack_solver.h"
+#include "../../support/vector_block.h"
 
 namespace jawsim::fem {
 namespace {
@@ -82,30 +83,8 @@ TEST(CholmodSolver, SolvesManyColumnsAtOnceLikeOneByOne) {
   EXPECT_EQ(X.cols(), 0);
 }
 
-// A block of 3 coupled unknowns per grid point, like an elastic body's: CHOLMOD's automatic
-// choice makes its factor supernodal.
-SparseMatrix vectorGridMatrix(int n) {
-  const SparseMatrix scalar = gridMatrix(n, 0.5);
-  std::vector<Eigen::Triplet<double>> entries;
-  for (int c = 0; c < scalar.outerSize(); ++c) {
-    for (SparseMatrix::InnerIterator it(scalar, c); it; ++it) {
-      for (int i = 0; i < 3; ++i) {
-        for (int j = 0; j < 3; ++j) {
-          if (3 * it.row() + i > 3 * c + j) continue;  // upper triangle
-          const double coupling = i == j ? 1.0 : 0.2;
-          entries.emplace_back(3 * it.row() + i, 3 * c + j, coupling * it.value());
-        }
-      }
-    }
-  }
-  SparseMatrix A(3 * scalar.rows(), 3 * scalar.cols());
-  A.setFromTriplets(entries.begin(), entries.end());
-  A.makeCompressed();
-  return A;
-}
-
 TEST(CholmodSolver, SolvesInSinglePrecisionToFloatRounding) {
-  const SparseMatrix A = vectorGridMatrix(10);
+  const SparseMatrix A = test::expandToThreeDofs(gridMatrix(10, 0.5));
   CholmodSolver solver;
   solver.analyzePattern(A);
   ASSERT_TRUE(solver.factorize(A));
