@@ -9,9 +9,8 @@
 
      Runs on the project's FEM-disk default jaw; the converted anatomical model has the same
      disk names and units: `jawsim sweep scenarios/sweeps/material_sensitivity.xml
-     --model build/models/fem_jaw/fem_jaw.urdf`. The default jaw's disks do not yet carry the
-     whole opening (models/README.md: a tet inverts at 0.213 s); such a variant is recorded as
-     failed with that reason, and a <time duration_s="0.2"/> here shortens every run. -->
+     --model build/models/fem_jaw/fem_jaw.urdf`. A variant whose run fails (a tet inverts, say)
+     is recorded as failed with that reason; a <time duration_s="0.2"/> here shortens every run. -->
 <sweep version="1" name="material_sensitivity">
   <description>Disk material sensitivity of the maximum opening (Sagl et al. 2019): C1 x C2, 15 runs</description>
   <scenario file="../open.xml"/>
