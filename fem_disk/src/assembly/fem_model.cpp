@@ -88,14 +88,6 @@ SparseMatrix buildPattern(const Adjacency& adjacency) {
   return pattern;
 }
 
-// Position of entry (row, col), row ≤ col, in the pattern's value array.
-int findEntry(const SparseMatrix& pattern, int row, int col) {
-  const int* begin = pattern.innerIndexPtr() + pattern.outerIndexPtr()[col];
-  const int* end = pattern.innerIndexPtr() + pattern.outerIndexPtr()[col + 1];
-  const int* it = std::lower_bound(begin, end, row);
-  JAWSIM_ASSERT(it != end && *it == row);
-  return static_cast<int>(it - pattern.innerIndexPtr());
-}
 
 FemModel::AssemblySchedule splitForTwoThreads(const TetMesh& mesh) {
   const Eigen::Vector3d extent = mesh.nodes.rowwise().maxCoeff() - mesh.nodes.rowwise().minCoeff();
@@ -122,6 +114,15 @@ FemModel::AssemblySchedule splitForTwoThreads(const TetMesh& mesh) {
 }
 
 }  // namespace
+
+int findUpperEntry(const SparseMatrix& upper, int row, int col) {
+  JAWSIM_ASSERT(row <= col && upper.isCompressed());
+  const int* begin = upper.innerIndexPtr() + upper.outerIndexPtr()[col];
+  const int* end = upper.innerIndexPtr() + upper.outerIndexPtr()[col + 1];
+  const int* it = std::lower_bound(begin, end, row);
+  JAWSIM_ASSERT(it != end && *it == row);
+  return static_cast<int>(it - upper.innerIndexPtr());
+}
 
 FemModel::FemModel(TetMesh rest_mesh, std::shared_ptr<const Material> material,
                    FemModelOptions options, const std::string& where)
@@ -208,7 +209,7 @@ FemModel::FemModel(TetMesh rest_mesh, std::shared_ptr<const Material> material,
         // column-major: entry (row, col) with row/3 ≤ col/3 sits at col·12 + row.
         const bool upper_block = r / 3 <= c / 3;
         scatter_.local.push_back(upper_block ? c * 12 + r : r * 12 + c);
-        scatter_.dest.push_back(findEntry(pattern_, R, C));
+        scatter_.dest.push_back(findUpperEntry(pattern_, R, C));
       }
     }
   }
@@ -221,7 +222,7 @@ FemModel::FemModel(TetMesh rest_mesh, std::shared_ptr<const Material> material,
         const int na = mesh_.tets(a, e), nb = mesh_.tets(b, e);
         if (na > nb) continue;
         const double m = rho * rest_volume_[e] / 20 * (a == b ? 2 : 1);
-        for (int i = 0; i < 3; ++i) consistent_mass_.valuePtr()[findEntry(pattern_, 3 * na + i, 3 * nb + i)] += m;
+        for (int i = 0; i < 3; ++i) consistent_mass_.valuePtr()[findUpperEntry(pattern_, 3 * na + i, 3 * nb + i)] += m;
       }
     }
   }
@@ -242,9 +243,9 @@ FemModel::FemModel(TetMesh rest_mesh, std::shared_ptr<const Material> material,
       for (int c = 0; c < dofs; ++c) {
         const int C = 3 * patch[c / 3] + c % 3;
         for (int q = 0; 3 * q <= c; ++q) {
-          const int first = findEntry(pattern_, 3 * patch[q], C);
+          const int first = findUpperEntry(pattern_, 3 * patch[q], C);
           const int last_row = std::min(3 * q + 2, c);
-          JAWSIM_ASSERT(findEntry(pattern_, 3 * patch[q] + last_row - 3 * q, C) == first + last_row - 3 * q);
+          JAWSIM_ASSERT(findUpperEntry(pattern_, 3 * patch[q] + last_row - 3 * q, C) == first + last_row - 3 * q);
           nodal_.dest.push_back(first);
         }
       }

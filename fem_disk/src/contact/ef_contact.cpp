@@ -130,6 +130,44 @@ void requirePositions(const Eigen::Ref<const Eigen::VectorXd>& x, int num_nodes,
                       "check the state for NaN or Inf");
 }
 
+// Zeroes the force and Jacobian blocks. The last call wrote them for its nodes in contact only, so
+// when the arrays still have this call's sizes only those nodes' blocks are zeroed (most of a
+// surface is clear of a layer). Must run before in_contact is reset.
+void resetNodeBlocks(size_t n, bool jacobians, EfContactData* data) {
+  EfContactData& d = *data;
+  const bool sized = d.in_contact.size() == n && d.force.size() == 3 * n &&
+                     (!jacobians || (d.node_stiffness.size() == 9 * n && d.node_body_stiffness.size() == 18 * n &&
+                                     d.node_damping.size() == 9 * n && d.node_body_damping.size() == 18 * n));
+  if (!sized) {
+    d.force.assign(3 * n, 0.0);
+    if (jacobians) {
+      d.node_stiffness.assign(9 * n, 0.0);
+      d.node_body_stiffness.assign(18 * n, 0.0);
+      d.node_damping.assign(9 * n, 0.0);
+      d.node_body_damping.assign(18 * n, 0.0);
+    }
+  } else {
+    const auto zero = [](std::vector<double>& values, size_t block, size_t node) {
+      std::fill_n(values.begin() + static_cast<std::ptrdiff_t>(block * node), block, 0.0);
+    };
+    for (size_t i = 0; i < n; ++i) {
+      if (!d.in_contact[i]) continue;
+      zero(d.force, 3, i);
+      if (!jacobians) continue;
+      zero(d.node_stiffness, 9, i);
+      zero(d.node_body_stiffness, 18, i);
+      zero(d.node_damping, 9, i);
+      zero(d.node_body_damping, 18, i);
+    }
+  }
+  if (!jacobians) {  // no blocks are written: none could be known to be zero later
+    d.node_stiffness.clear();
+    d.node_body_stiffness.clear();
+    d.node_damping.clear();
+    d.node_body_damping.clear();
+  }
+}
+
 }  // namespace
 
 std::vector<double> calcTributaryAreas(const Eigen::Matrix3Xi& triangles, const Eigen::Matrix3Xd& x) {
@@ -172,44 +210,6 @@ Eigen::Matrix<double, 6, 3> EfContactData::calcBodyWrenchNodeJacobian(int node, 
   return jacobian;
 }
 
-// Zeroes the force and Jacobian blocks: only the nodes the last call wrote when the arrays have
-// the size and content of a call like this one.
-void resetNodeBlocks(size_t n, bool jacobians, EfContactData* data) {
-  EfContactData& d = *data;
-  const bool sized = d.force.size() == 3 * n && (!jacobians || (d.node_stiffness.size() == 9 * n &&
-                                                                 d.node_body_stiffness.size() == 18 * n &&
-                                                                 d.node_damping.size() == 9 * n &&
-                                                                 d.node_body_damping.size() == 18 * n));
-  if (!sized) {
-    d.force.assign(3 * n, 0.0);
-    if (jacobians) {
-      d.node_stiffness.assign(9 * n, 0.0);
-      d.node_body_stiffness.assign(18 * n, 0.0);
-      d.node_damping.assign(9 * n, 0.0);
-      d.node_body_damping.assign(18 * n, 0.0);
-    }
-  } else {
-    const auto zero = [](std::vector<double>& values, size_t block, int node) {
-      std::fill_n(values.begin() + static_cast<std::ptrdiff_t>(block * static_cast<size_t>(node)), block, 0.0);
-    };
-    for (const int i : d.written_nodes) {
-      zero(d.force, 3, i);
-      if (!jacobians) continue;
-      zero(d.node_stiffness, 9, i);
-      zero(d.node_body_stiffness, 18, i);
-      zero(d.node_damping, 9, i);
-      zero(d.node_body_damping, 18, i);
-    }
-  }
-  if (!jacobians) {  // no blocks are written: none can be known to be zero later
-    d.node_stiffness.clear();
-    d.node_body_stiffness.clear();
-    d.node_damping.clear();
-    d.node_body_damping.clear();
-  }
-  d.written_nodes.clear();
-}
-
 void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law, const EfNodeSurface& nodes,
                    const RigidPose& pose, const Eigen::Ref<const Eigen::VectorXd>& x,
                    const Eigen::Ref<const Eigen::VectorXd>& v, const RigidTwist& twist,
@@ -233,6 +233,7 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
   }
   d.feature.assign(n, static_cast<signed char>(TriangleFeature::kFace));
   d.penetration_m.assign(n, -std::numeric_limits<double>::infinity());
+  resetNodeBlocks(n, options.compute_jacobians, &d);
   d.in_contact.assign(n, 0);
   d.queried.assign(n, 0);
   d.closest_point.assign(3 * n, 0.0);
@@ -241,7 +242,6 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
   d.pressure_pa.assign(n, 0.0);
   d.elastic_force_n.assign(n, 0.0);
   d.penetration_rate_m_per_s.assign(n, 0.0);
-  resetNodeBlocks(n, options.compute_jacobians, &d);
   d.body_force.setZero();
   d.body_moment.setZero();
   d.body_stiffness.setZero();
@@ -399,7 +399,6 @@ void calcEfContact(const CartilageLayer& layer, const ElasticFoundationLaw& law,
     const double normal_force = response.force_n + damping_force;
     const Eigen::Vector3d f = normal_force * normal;
     Eigen::Map<Eigen::Vector3d>(&d.force[3 * i]) = f;
-    d.written_nodes.push_back(static_cast<int>(i));
     d.body_force -= f;
     d.body_moment -= r.cross(f);
     ++d.num_contacts;

@@ -7,8 +7,7 @@
 /// step, and each is a triangular solve pair that streams the whole factor from memory (the two
 /// disks' factors together, in double, are about the size of the 2-core machine's 16 MB L3
 /// cache). CHOLMOD 3 solves in double only; with the values in float the solve reads half the
-/// bytes (`bench_jaw_disks`: solve 17–28 → 14 ms per step, same GMRES iterations). Vectors and
-/// sums stay double.
+/// bytes (the measurements: docs/coupling.md). Vectors and sums stay double.
 /// Arithmetic per supernode k (columns k1..k2, off-diagonal rows listed in L->s):
 ///   forward   x_k ← L_kk⁻¹ x_k,   x_below −= L_bk x_k;
 ///   backward  x_k ← L_kk⁻ᵀ (x_k − L_bkᵀ x_below),
@@ -21,8 +20,8 @@
 
 namespace jawsim::fem::internal {
 
-/// Whether `solveSupernodalSinglePrecision` can use this factor: numeric, supernodal, L Lᵀ, real double, int
-/// indices, and no failed column.
+/// Whether `solveSupernodalSinglePrecision` can use this factor: numeric, supernodal, L Lᵀ, real
+/// double, int indices, and no failed column.
 bool isSupernodalLlt(const cholmod_factor* L);
 
 /// x = A⁻¹ b with the factor's structure from `L` and its values from `values` ([L->xsize], L->x

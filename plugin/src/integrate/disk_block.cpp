@@ -20,16 +20,6 @@ double secondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-// Position of A(row, col), row ≤ col, in the values of an upper-triangular pattern (sorted rows).
-int findEntry(const fem::SparseMatrix& A, int row, int col) {
-  const int* begin = A.innerIndexPtr() + A.outerIndexPtr()[col];
-  const int* end = A.innerIndexPtr() + A.outerIndexPtr()[col + 1];
-  const int* it = std::lower_bound(begin, end, row);
-  // The disk's pattern holds every attachment's node pairs (FemModelOptions::coupled_node_groups).
-  JAWSIM_ASSERT(it != end && *it == row);
-  return static_cast<int>(it - A.innerIndexPtr());
-}
-
 Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
   Eigen::Matrix3d s;
   s << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
@@ -68,7 +58,8 @@ DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForce
         for (int b : nodes) {
           for (int j = 0; j < 3; ++j) {
             const int row = 3 * a + i, col = 3 * b + j;
-            if (row <= col) entries.push_back(findEntry(A, row, col));
+            // In the pattern: the attachments are FemModelOptions::coupled_node_groups.
+            if (row <= col) entries.push_back(fem::findUpperEntry(A, row, col));
           }
         }
       }

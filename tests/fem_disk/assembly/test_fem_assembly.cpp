@@ -137,6 +137,24 @@ TEST(FemAssembly, ResultsAreBitwiseIdenticalForAnyThreadCount) {
   }
 }
 
+TEST(FemModel, FindUpperEntryGivesEachPatternEntrysValuePosition) {
+  const FemModel model(smallBlock(), diskMaterial(), {}, "block");
+  const SparseMatrix& pattern = model.getStiffnessPattern();
+  int checked = 0;
+  for (int col = 0; col < pattern.outerSize(); ++col) {
+    for (SparseMatrix::InnerIterator it(pattern, col); it; ++it) {
+      const int k = findUpperEntry(pattern, static_cast<int>(it.row()), col);
+      EXPECT_EQ(pattern.innerIndexPtr()[k], it.row());
+      EXPECT_GE(k, pattern.outerIndexPtr()[col]);
+      EXPECT_LT(k, pattern.outerIndexPtr()[col + 1]);
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, pattern.nonZeros());
+  // Nodes 0 and the last share no element: not in the pattern, which is an internal error.
+  EXPECT_THROW(findUpperEntry(pattern, 0, model.numDofs() - 1), std::exception);
+}
+
 TEST(FemAssembly, ScheduleCoversEveryElementOnceAndItsPartsShareNoNode) {
   const FemModel model(smallBlock(10, 8, 6), diskMaterial(), {}, "block");
   const auto& schedule = model.getAssemblySchedule();

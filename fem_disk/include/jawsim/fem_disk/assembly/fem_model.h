@@ -22,6 +22,11 @@ namespace jawsim::fem {
 /// Upper-triangular compressed-column matrix, the storage of every symmetric FEM matrix.
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
+/// Position of entry (row, col), row ≤ col, in the value array of a compressed upper-triangular
+/// pattern with sorted rows (such as FemModel::getStiffnessPattern()); the entry must be in the
+/// pattern (checked). For tables of fixed positions, so that hot loops add without searching.
+int findUpperEntry(const SparseMatrix& upper, int row, int col);
+
 /// How the volumetric energy U(J) of an uncoupled material is evaluated on linear tets.
 ///  - kElement: per element with the element's J. Locks for nearly incompressible materials.
 ///  - kNodal:   per node with the nodal-averaged volume ratio Ĵ_n = Σ v_e/4 / Σ V_e/4

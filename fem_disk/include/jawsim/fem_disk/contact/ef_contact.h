@@ -176,9 +176,6 @@ struct EfContactData {
   /// elsewhere.
   std::vector<unsigned char> rim_feature;
   const void* layer_identity = nullptr;
-  /// The nodes whose force and Jacobian blocks the last evaluation wrote (in contact): the next
-  /// one zeroes only those, not the whole [54N] arrays (most of a surface is clear of a layer).
-  std::vector<int> written_nodes;
 
   /// 6×3 ∂(F, M)/∂x_i of the body wrench w.r.t. node i: [−J_i; −[r_i]× J_i + [f_i]×].
   /// (Derived on demand from the stored blocks; requires the positions of the last evaluation.)
