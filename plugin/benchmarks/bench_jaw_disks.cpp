@@ -111,6 +111,7 @@ void BM_OpeningDisks(benchmark::State& state) {
   state.counters["gmres_per_step"] = numberOf(&summary, "gmres_solves") * per_step;
   const double gmres_solves = numberOf(&summary, "gmres_solves");
   state.counters["gmres_iterations_mean"] = gmres_solves > 0 ? numberOf(&summary, "gmres_iterations") / gmres_solves : 0;
+  state.counters["lagged_tangents_per_step"] = numberOf(&summary, "lagged_tangents") * per_step;
   state.counters["realizations_per_step"] = numberOf(&summary, "realizations") * per_step;
   double parts_s = 0;
   for (const char* part : {"assembly", "contact", "factorization", "solve", "rigid"}) {

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -29,13 +30,14 @@ fs::path diskModel() { return fs::path(JAWSIM_BINARY_DIR) / "models/fem_jaw/fem_
 fs::path outDir(const std::string& name) { return fs::path(JAWSIM_BINARY_DIR) / "test-output/scenarios" / name; }
 
 /// Runs scenarios/<task>.xml on the disk model for `duration_s` (its own when negative) at step
-/// `step_s` into a fresh outDir(name).
+/// `step_s` into a fresh outDir(name), with the lagged disk tangent or not.
 jawsim::plugin::run::RunResult runOnDisks(const std::string& task, double duration_s, double step_s,
-                                          const std::string& name) {
+                                          const std::string& name, bool lag_disk_tangent = true) {
   jawsim::plugin::scenario::Scenario scenario =
       jawsim::plugin::scenario::readScenario(scenario_test::scenarioFile(task));
   if (duration_s > 0) scenario.duration_s = duration_s;
   scenario.step_s = step_s;
+  scenario.integrator.lag_disk_tangent = lag_disk_tangent;
   jawsim::plugin::run::RunOptions options;
   options.model_file = diskModel();
   options.out_dir = outDir(name);
@@ -230,6 +232,30 @@ TEST(OpenWithDisks, HalvingTheStepChangesTheIncisorLessEachTime) {
   const double first = (incisor[1] - incisor[0]).norm(), second = (incisor[2] - incisor[1]).norm();
   EXPECT_LT(first, 2e-3);
   EXPECT_LT(second, 0.6 * first) << "changes " << first << " m, then " << second << " m";
+}
+
+/// The lower incisor at the end of a run's states.sto [m].
+Eigen::Vector3d finalIncisor(const fs::path& out) {
+  const auto states = jawsim::plugin::output::readStoFile(out / "states.sto");
+  Eigen::Vector3d p;
+  for (int i = 0; i < 3; ++i) p[i] = states.rows.back()[states.findColumn(std::string("incisor_") + "xyz"[i] + "_m")];
+  return p;
+}
+
+// The lagged disk tangent (integrate/disk_block.h) against the tangent assembled for every
+// matrix, over the first 0.1 s of opening at 1 ms: the incisor ends where it does with the exact
+// tangent to within a thousandth of what halving the step changes (0.65 mm, above).
+TEST(OpenWithDisks, TheLaggedTangentMovesTheIncisorFarLessThanHalvingTheStep) {
+  SKIP_WITHOUT_DISK_MODEL();
+  const jawsim::plugin::run::RunResult exact = runOnDisks("open", 0.1, 1e-3, "open_disks_exact_tangent", false);
+  const jawsim::plugin::run::RunResult lagged = runOnDisks("open", 0.1, 1e-3, "open_disks_lagged_tangent", true);
+  ASSERT_TRUE(exact.completed && lagged.completed);
+  EXPECT_EQ(scenario_test::number(exact.summary, "lagged_tangents"), 0);
+  EXPECT_GT(scenario_test::number(lagged.summary, "lagged_tangents"), scenario_test::number(lagged.summary, "steps") / 2);
+  const double moved =
+      (finalIncisor(outDir("open_disks_lagged_tangent")) - finalIncisor(outDir("open_disks_exact_tangent"))).norm();
+  std::printf("lagged against exact tangent: the incisor %.3g m apart\n", moved);
+  EXPECT_LT(moved, 0.65e-6);
 }
 
 }  // namespace

@@ -43,7 +43,8 @@ BackwardEulerStepper::BackwardEulerStepper(const SimTK::MultibodySystem& system,
     : system_(system), settings_(settings) {
   JAWSIM_ASSERT(settings.step_s > 0 && settings.min_step_s > 0 && settings.max_iterations > 0);
   if (disks != nullptr && disks->getDiskSet().numDisks() > 0) {
-    disk_block_ = std::make_unique<internal::DiskBlock>(system, *disks, settings.reuse_factorization);
+    disk_block_ = std::make_unique<internal::DiskBlock>(system, *disks, settings.reuse_factorization,
+                                                      settings.lag_disk_tangent);
   }
 }
 
@@ -129,6 +130,7 @@ bool BackwardEulerStepper::updateJacobian(double h, Iterate* it, bool at_predict
   if (disk_block_) {
     jacobian_valid_ = disk_block_->endMatrix(jacobian);
     stats_.factorizations = disk_block_->getFactorizations();
+    stats_.lagged_tangents = disk_block_->getLaggedTangents();
     if (!jacobian_valid_) last_failure_ = "the coupled Newton matrix is not positive definite or singular";
     return jacobian_valid_;
   }

@@ -28,7 +28,8 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& r) {
 
 }  // namespace
 
-DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks, bool reuse_factorization)
+DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks, bool reuse_factorization,
+                     bool lag_tangent)
     : system_(system),
       disks_(disks),
       reuse_factorization_(reuse_factorization),
@@ -36,6 +37,10 @@ DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForce
   for (const disk::DiskBody& body : disks.getDiskSet().getDisks()) {
     const fem::FemModel& fem = *body.fem;
     fem_data_.emplace_back(fem);
+    const bool corotated_damping = fem.getOptions().rayleigh_stiffness_s > 0 &&
+                                   fem.getOptions().stiffness_damping == fem::StiffnessDamping::kCorotatedLinear;
+    tangent_complete_.push_back(0);
+    tangent_lag_.push_back(lag_tangent && reuse_factorization && corotated_damping ? 0 : -1);
     damping_stiffness_.push_back(fem.getStiffnessPattern());
     matrix_.push_back(fem.getStiffnessPattern());
     std::vector<int> diagonal(fem.numDofs());
@@ -139,11 +144,26 @@ void DiskBlock::assemble(int disk, const Eigen::VectorXd& x, bool with_tangent) 
   fem::calcFemState(fem, x, with_tangent ? fem::AssemblyOutput::kForceAndStiffness : fem::AssemblyOutput::kForce,
                     &fem_data_[disk]);
   times_.assembly_s += secondsSince(start);
-  if (with_tangent && fem_data_[disk].first_invalid_element < 0) {
+  const bool complete = fem_data_[disk].first_invalid_element < 0;
+  if (with_tangent) {
+    tangent_complete_[disk] = complete;
+    if (tangent_lag_[disk] > 0) tangent_lag_[disk] = 0;
+  }
+  if (with_tangent && complete) {
     tangent_x_[disk] = x;
   } else {
     tangent_x_[disk].resize(0);
   }
+}
+
+bool DiskBlock::keepsFactorization(double h) const {
+  return reuse_factorization_ && factor_usable_ && factor_h_ == h && !refactor_requested_;
+}
+
+bool DiskBlock::lagsTangent(int disk, double h) const {
+  const double beta = disks_.getDiskSet().getDisks()[disk].fem->getOptions().rayleigh_stiffness_s;
+  return tangent_lag_[disk] >= 0 && tangent_lag_[disk] < kMaxTangentLagMatrices && tangent_complete_[disk] &&
+         beta >= kTangentLagDampingSteps * h && keepsFactorization(h);
 }
 
 double DiskBlock::calcResidual(const SimTK::State& state_n, const SimTK::State& trial,
@@ -156,7 +176,7 @@ double DiskBlock::calcResidual(const SimTK::State& state_n, const SimTK::State& 
   for (int d = 0; d < numDisks(); ++d) {
     const disk::DiskBody& body = disks_.getDiskSet().getDisks()[d];
     const fem::FemModel& fem = *body.fem;
-    assemble(d, disks_.getNodePositions(trial, d), with_tangent);
+    assemble(d, disks_.getNodePositions(trial, d), with_tangent && !lagsTangent(d, h));
     if (fem_data_[d].first_invalid_element >= 0) {
       inverted_disk_ = d;
       inverted_element_ = fem_data_[d].first_invalid_element;
@@ -197,7 +217,12 @@ void DiskBlock::beginMatrix(const SimTK::State& trial, double h, bool anticipate
   for (int d = 0; d < numDisks(); ++d) {
     const disk::DiskBody& body = disks_.getDiskSet().getDisks()[d];
     const fem::FemModel& fem = *body.fem;
-    assemble(d, disks_.getNodePositions(trial, d), true);
+    if (lagsTangent(d, h)) {
+      ++tangent_lag_[d];
+      ++lagged_tangents_;
+    } else {
+      assemble(d, disks_.getNodePositions(trial, d), true);
+    }
     const Clock::time_point start = Clock::now();
     const double alpha = fem.getOptions().rayleigh_mass_per_s, beta = fem.getOptions().rayleigh_stiffness_s;
     if (beta != 0 && fem.getOptions().stiffness_damping == fem::StiffnessDamping::kTangent) {
@@ -361,7 +386,7 @@ void DiskBlock::clearBorder() {
 bool DiskBlock::endMatrix(const Eigen::MatrixXd& C) {
   rigid_block_ = C;
   matrix_solved_ = false;
-  if (reuse_factorization_ && factor_usable_ && factor_h_ == matrix_h_ && !refactor_requested_) {
+  if (keepsFactorization(matrix_h_)) {
     factor_current_ = false;  // solve preconditions with the factorisation kept
     return true;
   }

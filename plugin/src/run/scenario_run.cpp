@@ -173,9 +173,9 @@ class SimbodyAdvancer final : public Advancer {
 
 class BackwardEulerAdvancer final : public Advancer {
  public:
-  BackwardEulerAdvancer(const SimTK::MultibodySystem& system, double step_s, scenario::NewtonChoice newton,
-                        const disk::DiskForces* disks)
-      : stepper_(system, makeSettings(step_s, newton, disks != nullptr), disks) {}
+  BackwardEulerAdvancer(const SimTK::MultibodySystem& system, double step_s,
+                        const scenario::IntegratorSettings& integrator, const disk::DiskForces* disks)
+      : stepper_(system, makeSettings(step_s, integrator, disks != nullptr), disks) {}
   void initialize(const SimTK::State& state) override { stepper_.initialize(state); }
   void stepTo(double time_s) override { stepper_.stepTo(time_s); }
   const SimTK::State& getState() const override { return stepper_.getState(); }
@@ -204,6 +204,7 @@ class BackwardEulerAdvancer final : public Advancer {
       summary->set("factorizations", stats.factorizations)
           .set("gmres_solves", stats.gmres_solves)
           .set("gmres_iterations", stats.gmres_iterations)
+          .set("lagged_tangents", stats.lagged_tangents)
           .set("contact_nodes_max", static_cast<long long>(stats.max_contact_nodes))
           .set("contact_nodes_mean",
                stats.steps > 0 ? static_cast<double>(stats.contact_nodes) / static_cast<double>(stats.steps) : 0.0)
@@ -215,12 +216,14 @@ class BackwardEulerAdvancer final : public Advancer {
   }
 
  private:
-  static integrate::BackwardEulerSettings makeSettings(double step_s, scenario::NewtonChoice newton, bool disks) {
+  static integrate::BackwardEulerSettings makeSettings(double step_s, const scenario::IntegratorSettings& integrator,
+                                                      bool disks) {
     integrate::BackwardEulerSettings settings;
     settings.step_s = step_s;
-    const bool linearized = newton == scenario::NewtonChoice::kLinearized ||
-                            (newton == scenario::NewtonChoice::kAuto && disks);
+    const bool linearized = integrator.newton == scenario::NewtonChoice::kLinearized ||
+                            (integrator.newton == scenario::NewtonChoice::kAuto && disks);
     settings.newton = linearized ? integrate::NewtonMode::kLinearized : integrate::NewtonMode::kFull;
+    settings.lag_disk_tangent = integrator.lag_disk_tangent;
     return settings;
   }
   integrate::BackwardEulerStepper stepper_;
@@ -228,7 +231,7 @@ class BackwardEulerAdvancer final : public Advancer {
 
 std::unique_ptr<Advancer> makeAdvancer(const system::JawSystem& jaw, const scenario::Scenario& scenario) {
   if (scenario.integrator.type == scenario::IntegratorType::kBackwardEuler) {
-    return std::make_unique<BackwardEulerAdvancer>(jaw.getSystem(), scenario.step_s, scenario.integrator.newton,
+    return std::make_unique<BackwardEulerAdvancer>(jaw.getSystem(), scenario.step_s, scenario.integrator,
                                                    jaw.getDiskForces());
   }
   return std::make_unique<SimbodyAdvancer>(jaw.getSystem(), integratorName(scenario.integrator.type),
@@ -322,7 +325,7 @@ RunResult runScenario(const scenario::Scenario& scenario, const RunOptions& opti
     };
     if (jaw.getDiskForces() != nullptr && scenario.initial_pose.disk_settle_time_s > 0) {
       // The disks relax between bones held still, before anything else (see InitialPose).
-      BackwardEulerAdvancer disk_settler(jaw.getSystem(), scenario.step_s, scenario.integrator.newton,
+      BackwardEulerAdvancer disk_settler(jaw.getSystem(), scenario.step_s, scenario.integrator,
                                          jaw.getDiskForces());
       disk_settler.setRigidFrozen(true);
       const auto settle_start = std::chrono::steady_clock::now();

@@ -181,13 +181,14 @@ void readTime(const StrictElement& element, Scenario* scenario) {
 }
 
 IntegratorSettings readIntegrator(const StrictElement& element) {
-  element.checkAttributes({"type", "accuracy", "newton"});
+  element.checkAttributes({"type", "accuracy", "newton", "disk_tangent"});
   element.checkChildren({});
   IntegratorSettings settings;
   const std::string newton = element.getChoice("newton", {"auto", "full", "linearized"}, "auto");
   settings.newton = newton == "full" ? NewtonChoice::kFull
                     : newton == "linearized" ? NewtonChoice::kLinearized
                                              : NewtonChoice::kAuto;
+  settings.lag_disk_tangent = element.getChoice("disk_tangent", {"lagged", "exact"}, "lagged") == "lagged";
   const std::string type =
       element.getChoice("type", {"rk-merson", "cpodes", "backward-euler"}, "backward-euler");
   settings.type = type == "rk-merson" ? IntegratorType::kRungeKuttaMerson

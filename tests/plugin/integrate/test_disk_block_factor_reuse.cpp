@@ -3,6 +3,8 @@
 // onto a disk between two elastic-foundation plates, linearised (the mandible falling from 0.05 mm
 // above) and full Newton (the mandible placed on the disk: the full Newton of this model does not
 // get past the impact with either solver). The trajectories agree to the GMRES tolerance's order.
+// The same for the lagged elastic tangent (a kept factorisation's matrix takes h²K from the last
+// tangent assembled) against a tangent assembled for every matrix.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,15 +31,16 @@ struct Outcome {
   BackwardEulerStats stats;
 };
 
-Outcome run(NewtonMode newton, bool reuse) {
+Outcome run(NewtonMode newton, bool reuse, bool lag_tangent = false, double rayleigh_stiffness_s = 10) {
   jaw_test::DiskBetweenPlatesOptions options;
   options.gap_m = newton == NewtonMode::kFull ? 0.0 : 0.05e-3;
-  options.rayleigh_stiffness_s = 10;
+  options.rayleigh_stiffness_s = rayleigh_stiffness_s;
   auto model = std::make_shared<const jawsim::plugin::model::JawModel>(jaw_test::makeDiskBetweenPlates(options));
   JawSystem jaw(model, std::make_shared<jawsim::plugin::muscle::ConstantExcitation>(std::vector<double>{}));
   BackwardEulerSettings settings;
   settings.newton = newton;
   settings.reuse_factorization = reuse;
+  settings.lag_disk_tangent = lag_tangent;
   BackwardEulerStepper stepper(jaw.getSystem(), settings, jaw.getDiskForces());
   stepper.initialize(jaw.makeInitialState());
   stepper.stepTo(0.06);
@@ -67,6 +70,27 @@ TEST_P(DiskBlockFactorReuse, MatchesFactorisingEveryMatrix) {
   const double fall_m = 0.05e-3, speed_m_per_s = std::sqrt(2 * 9.81 * fall_m);
   EXPECT_LT((reused.x - direct.x).lpNorm<Eigen::Infinity>(), 1e-3 * fall_m);
   EXPECT_LT((reused.u - direct.u).normInf(), 1e-3 * speed_m_per_s);
+}
+
+TEST_P(DiskBlockFactorReuse, TheLaggedTangentMatchesTheExactOne) {
+  const Outcome exact = run(GetParam(), true, false);
+  const Outcome lagged = run(GetParam(), true, true);
+  EXPECT_EQ(exact.stats.lagged_tangents, 0);
+  EXPECT_EQ(lagged.stats.step_cuts, 0);
+  // β = 10 s ≫ h = 1 ms: the kept factorisations' matrices took the lagged tangent (the check ran).
+  EXPECT_GT(lagged.stats.lagged_tangents, exact.stats.gmres_solves / 2);
+  // h²ΔK is a relative 10⁻⁴ of the matrix times K's change: the same motion to 10⁻⁵ of the fall
+  // (measured: 3e-13 m, 8e-10 m/s linearised; 7e-18 m full Newton, which converges to the step).
+  const double fall_m = 0.05e-3, speed_m_per_s = std::sqrt(2 * 9.81 * fall_m);
+  EXPECT_LT((lagged.x - exact.x).lpNorm<Eigen::Infinity>(), 1e-5 * fall_m);
+  EXPECT_LT((lagged.u - exact.u).normInf(), 1e-5 * speed_m_per_s);
+}
+
+// Without stiffness damping h²K is the matrix's whole elastic term: it is never lagged.
+TEST(DiskBlockLaggedTangent, IsNotTakenWithoutStiffnessDamping) {
+  const Outcome undamped = run(NewtonMode::kLinearized, true, true, 0.0);
+  EXPECT_GT(undamped.stats.gmres_solves, 0);
+  EXPECT_EQ(undamped.stats.lagged_tangents, 0);
 }
 
 INSTANTIATE_TEST_SUITE_P(Newton, DiskBlockFactorReuse, testing::Values(NewtonMode::kLinearized, NewtonMode::kFull),

@@ -101,6 +101,7 @@ TEST_F(ScenarioFiles, MinimalScenarioHasTheDocumentedDefaults) {
   EXPECT_EQ(scenario.step_s, 0.01);
   EXPECT_EQ(scenario.integrator.type, sc::IntegratorType::kBackwardEuler);
   EXPECT_EQ(scenario.integrator.accuracy, 1e-4);
+  EXPECT_TRUE(scenario.integrator.lag_disk_tangent);
   EXPECT_TRUE(scenario.gravity_enabled);
   EXPECT_FALSE(scenario.initial_pose.settle);
   EXPECT_EQ(scenario.initial_pose.settle_time_s, 0.0);
@@ -129,7 +130,7 @@ TEST_F(ScenarioFiles, ReadsEveryElement) {
   <body_offset body="hyoid" translation="0 7 -7" length_unit="mm"/>
   <body_offset body="tongue" translation="0.001 0 0"/>
   <time duration_s="0.5" step_s="0.002"/>
-  <integrator type="cpodes" accuracy="1e-3"/>
+  <integrator type="cpodes" accuracy="1e-3" disk_tangent="exact"/>
   <gravity enabled="false"/>
   <initial_pose settle="true" settle_time_s="0.25">
     <mandible_offset translation="1 -2 3" length_unit="mm" axis="0 0 2" angle_deg="90"
@@ -170,6 +171,7 @@ TEST_F(ScenarioFiles, ReadsEveryElement) {
   EXPECT_EQ(scenario.step_s, 0.002);
   EXPECT_EQ(scenario.integrator.type, sc::IntegratorType::kCPodes);
   EXPECT_EQ(scenario.integrator.accuracy, 1e-3);
+  EXPECT_FALSE(scenario.integrator.lag_disk_tangent);
   EXPECT_FALSE(scenario.gravity_enabled);
 
   EXPECT_TRUE(scenario.initial_pose.settle);
@@ -294,6 +296,7 @@ TEST_F(ScenarioFiles, StructureErrors) {
   expectLine4Error(R"(<gravity enabled="yes"/>)", "not a boolean");
   expectLine4Error(R"(<integrator type="euler"/>)", "use one of: rk-merson, cpodes, backward-euler");
   expectLine4Error(R"(<integrator accuracy="0"/>)", "(0, 1)");
+  expectLine4Error(R"(<integrator disk_tangent="stale"/>)", "use one of: lagged, exact");
   expectLine4Error(R"(<outputs sampling_hz="-1"/>)", "must be positive");
   expectLine4Error(R"(<outputs sampling_hz="200"/>)", "finer than step_s");
   expectLine4Error(R"(<initial_pose settle_time_s="1"/>)", "settle is false");

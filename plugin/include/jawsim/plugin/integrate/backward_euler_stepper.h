@@ -73,6 +73,10 @@ struct BackwardEulerSettings {
   /// Disks: keep a factorisation of the coupled matrix across steps and solve newer matrices by
   /// GMRES preconditioned with it (integrate/disk_block.h); false factorises every matrix.
   bool reuse_factorization = true;
+  /// Disks with a corotated stiffness damping β ≫ h: a matrix whose factorisation is kept takes
+  /// its elastic term h²K from the last tangent assembled instead of assembling one (the lagged
+  /// tangent of integrate/disk_block.h); false assembles the tangent for every matrix.
+  bool lag_disk_tangent = true;
 };
 
 struct BackwardEulerStats {
@@ -87,6 +91,7 @@ struct BackwardEulerStats {
   /// their GMRES iterations in all (integrate/disk_block.h).
   long long gmres_solves = 0;
   long long gmres_iterations = 0;
+  long long lagged_tangents = 0;     ///< disk matrices that took the lagged tangent (disk_block.h)
   long long contact_nodes = 0;       ///< penetrating disk nodes, summed over the accepted steps
   int max_contact_nodes = 0;         ///< the most in one accepted step
   /// Over the stepper's realizations of its trial state (each a fresh DiskForces evaluation):

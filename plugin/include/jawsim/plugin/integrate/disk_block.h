@@ -18,8 +18,18 @@
 ///   E = ∂r_u/∂v = −h M_r⁻¹ J_bᵀ (∂W_b/∂v + h ∂W_b/∂x)   (analytic: W_b the disk's spatial
 ///                                   force on rigid body b, J_b its frame Jacobian, M_r the
 ///                                   rigid mass matrix)
-/// where r_u = u − u_n − h u̇ is the rigid residual of BackwardEulerStepper. K is the material
-/// tangent held from the last matrix (β uses it; β = 0 in the lineage's models).
+/// where r_u = u − u_n − h u̇ is the rigid residual of BackwardEulerStepper. βK is the damping
+/// βK_β (fem::StiffnessDamping: the corotated stiffness at the step's predictor, or the material
+/// tangent held from the last matrix).
+///
+/// The lagged tangent. With a corotated K_β and β ≥ kTangentLagDampingSteps·h, A's elastic term
+/// h²K is at most 1/kTangentLagDampingSteps of its damping term hβK_β (the lineage's β = 10 s at
+/// h = 1 ms: 10⁻⁴), so a matrix whose factorisation is kept takes h²K from the last tangent
+/// assembled instead of assembling one (at most kMaxTangentLagMatrices matrices old): A then
+/// differs from the exact Jacobian by h²ΔK, a relative 10⁻⁴·‖ΔK‖/‖K‖, below GMRES's tolerance
+/// for a K that changes by under 1 % between factorisations. The residual stays exact, so a full
+/// Newton converges to the same step; a linearised step's update moves by that fraction of itself,
+/// O(h/β), which keeps the method first order. A factorised matrix always has the current K.
 #include <string>
 #include <vector>
 
@@ -57,8 +67,10 @@ class DiskBlock {
   /// predicted stiffness of a node that stays clear slows its convergence.
   static constexpr double kAnticipatedContactFraction = 0.25;
 
-  /// Without `reuse_factorization` every matrix is factorised and solved directly.
-  DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks, bool reuse_factorization = true);
+  /// Without `reuse_factorization` every matrix is factorised and solved directly; without
+  /// `lag_tangent` every matrix assembles its material tangent (see the file comment).
+  DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForces& disks, bool reuse_factorization = true,
+            bool lag_tangent = true);
 
   int numDisks() const { return static_cast<int>(fem_data_.size()); }
   const disk::DiskForces& getDiskForces() const { return disks_; }
@@ -115,6 +127,10 @@ class DiskBlock {
   /// factorisation and its border cost about as much as 12–14 iterations, and this threshold gave
   /// the lowest total (measured on the anatomical disks, docs/coupling.md).
   static constexpr int kRefactorAfterIterations = 8;
+  /// The lagged tangent (file comment): allowed for a disk whose β is at least this many steps h.
+  static constexpr double kTangentLagDampingSteps = 100;
+  /// ... and for at most this many matrices after the last tangent assembled.
+  static constexpr int kMaxTangentLagMatrices = 16;
 
   /// The disk and element of the last residual's first inverted element, or −1.
   int getInvertedDisk() const { return inverted_disk_; }
@@ -124,6 +140,8 @@ class DiskBlock {
   /// Penetrating contact nodes at the last evaluated trial, over all contacts.
   int getContactCount() const { return contact_count_; }
   long long getFactorizations() const { return factorizations_; }
+  /// Matrices of a disk that took the lagged tangent instead of assembling one, over all disks.
+  long long getLaggedTangents() const { return lagged_tangents_; }
   /// Solves done by GMRES, and their iterations, in all.
   long long getGmresSolves() const { return gmres_solves_; }
   long long getGmresIterations() const { return gmres_iterations_; }
@@ -145,12 +163,20 @@ class DiskBlock {
   void assemble(int disk, const Eigen::VectorXd& x, bool with_tangent);
   /// Factorises the current matrix into solver_ (its border included); false as endMatrix.
   bool factorizeMatrix();
+  /// Whether the next matrix at step h keeps the factorisation (endMatrix's test).
+  bool keepsFactorization(double h) const;
+  /// Whether disk `disk`'s next matrix at step h takes the lagged tangent (the file comment).
+  bool lagsTangent(int disk, double h) const;
 
   const SimTK::MultibodySystem& system_;
   const disk::DiskForces& disks_;
   const bool reuse_factorization_;
   std::vector<fem::FemData> fem_data_;          ///< [disks] scratch of calcFemState
   std::vector<Eigen::VectorXd> tangent_x_;      ///< [disks] x of the tangent in fem_data_ (empty: none)
+  /// [disks] whether fem_data_ holds a whole tangent (of some earlier x), and how many matrices
+  /// have taken it since it was assembled (−1: the lag is not allowed for the disk).
+  std::vector<char> tangent_complete_;
+  std::vector<int> tangent_lag_;
   /// [disks] K_β of the damping βK_β v: the tangent held from the last matrix, or the corotated
   /// stiffness at the step's predictor (fem::StiffnessDamping).
   std::vector<fem::SparseMatrix> damping_stiffness_;
@@ -172,7 +198,7 @@ class DiskBlock {
   fem::BorderedSolver solver_;
   int inverted_disk_ = -1, inverted_element_ = -1;
   int contact_count_ = 0;
-  long long factorizations_ = 0, gmres_solves_ = 0, gmres_iterations_ = 0;
+  long long factorizations_ = 0, gmres_solves_ = 0, gmres_iterations_ = 0, lagged_tangents_ = 0;
   DiskBlockTimes times_;
 };
 

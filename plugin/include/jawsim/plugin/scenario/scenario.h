@@ -39,6 +39,10 @@ enum class NewtonChoice { kAuto, kFull, kLinearized };
 struct IntegratorSettings {
   IntegratorType type = IntegratorType::kBackwardEuler;  ///< the default for every model (issue 4)
   NewtonChoice newton = NewtonChoice::kAuto;             ///< backward Euler only
+  /// Backward Euler with FEM disks: the lagged elastic tangent (BackwardEulerSettings::
+  /// lag_disk_tangent; `disk_tangent="lagged"`, the default) or one assembled for every matrix
+  /// (`"exact"`).
+  bool lag_disk_tangent = true;
   double accuracy = 1e-4;  ///< relative accuracy of the error-controlled integrators, in (0, 1)
 };
 
