@@ -9,8 +9,10 @@
 //
 //   cmake --build build --target fem_jaw_model bench_jaw_disks
 //   build/bin/bench_jaw_disks --benchmark_counters_tabular=true              # both durations
-//   build/bin/bench_jaw_disks --benchmark_counters_tabular=true --benchmark_filter='ms:100/'
-//                                                                  # 0.1 s only ('ms:1000/': 1 s)
+//   build/bin/bench_jaw_disks --benchmark_counters_tabular=true --benchmark_filter='BM_OpeningDisks/ms:100/'
+//                                       # 0.1 s only ('BM_OpeningDisks/ms:1000/': 1 s); the same
+//                                       # with the tangent assembled for every matrix:
+//                                       # 'BM_OpeningDisksExactTangent/ms:1000/'
 //
 // Counters, from the run's summary.json (the benchmark's time is runScenario's whole call):
 //   wall_per_sim_s     wall seconds per simulated second, model loading and the disk settle
@@ -25,6 +27,8 @@
 //   newton_per_step, jacobians, factorizations_per_step, realizations_per_step
 //                      Newton iterations, finite-difference Jacobians (total), CHOLMOD
 //                      factorisations of the disk blocks, Simbody realizations
+//   lagged_tangents_per_step
+//                      disk matrices that took the lagged elastic tangent (integrate/disk_block.h)
 //   gmres_per_step, gmres_iterations_mean
 //                      Newton updates solved by GMRES on an earlier matrix's factorisation, and
 //                      its iterations per such solve (integrate/disk_block.h)
@@ -62,7 +66,9 @@ double numberOf(const JsonValue* object, const std::string& key) {
   return value != nullptr ? value->asNumber() : 0.0;
 }
 
-void BM_OpeningDisks(benchmark::State& state) {
+/// The opening with the disks' lagged elastic tangent (the default) or, with `exact_tangent`, the
+/// tangent assembled for every matrix (the scenario's disk_tangent="exact"), for its saving.
+void runOpening(benchmark::State& state, bool exact_tangent) {
   if (!fs::exists(kModel)) {
     state.SkipWithError(("no converted FEM-disk model " + kModel.string() +
                          ": build the fem_jaw_model target (needs ../shared/anatomy)").c_str());
@@ -71,6 +77,7 @@ void BM_OpeningDisks(benchmark::State& state) {
   jawsim::plugin::scenario::Scenario scenario =
       jawsim::plugin::scenario::readScenario(fs::path(JAWSIM_SOURCE_DIR) / "scenarios/open.xml");
   scenario.duration_s = static_cast<double>(state.range(0)) * 1e-3;
+  scenario.integrator.lag_disk_tangent = !exact_tangent;
   jawsim::plugin::run::RunOptions options;
   options.model_file = kModel;
   options.write_files = false;
@@ -125,13 +132,16 @@ void BM_OpeningDisks(benchmark::State& state) {
   state.counters["omp_threads"] = omp_get_max_threads();
 }
 
-BENCHMARK(BM_OpeningDisks)
-    ->ArgName("ms")
-    ->Arg(100)
-    ->Arg(1000)
-    ->Iterations(1)
-    ->Unit(benchmark::kSecond)
-    ->UseRealTime();
+void BM_OpeningDisks(benchmark::State& state) { runOpening(state, false); }
+void BM_OpeningDisksExactTangent(benchmark::State& state) { runOpening(state, true); }
+
+/// The two durations, one run each, in wall seconds.
+void durations(benchmark::internal::Benchmark* family) {
+  family->ArgName("ms")->Arg(100)->Arg(1000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+}
+
+BENCHMARK(BM_OpeningDisks)->Apply(durations);
+BENCHMARK(BM_OpeningDisksExactTangent)->Apply(durations);
 
 }  // namespace
 

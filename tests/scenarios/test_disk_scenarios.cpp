@@ -178,8 +178,10 @@ TEST(OpenWithDisks, TheWholeOpeningRunsWithoutCutsAndTheDisksGoAlongWithTheCondy
   const JsonValue summary = expectTheWholeTaskHoldsTheDisks("open", 0.02, DiskTravel::kForward);
   expectPeakNearThePapers(summary, "peak_von_mises_pa", 250e3);
   expectPeakNearThePapers(summary, "peak_nodal_von_mises_pa", 250e3);  // measured: 278 and 343 kPa
-  // Not checked: the peak max principal stress, 0.96 and 0.61 MPa in single elements (6.4× the
-  // paper's 150 kPa) and 3 and 1 kPa in the nodal averages: the opened disks are in compression.
+  // Not checked: the peak max principal stress, 0.96 and 0.72 MPa in single elements (6.4× the
+  // paper's 150 kPa) and 3 and 1 kPa in the nodal averages: the opened disks are in compression;
+  // the largest-magnitude (ArtiSynth MAP) nodal principal stress, 0.91 and 0.93 MPa of
+  // compression, is 6× the paper's (docs/fem-jaw-conversion.md).
 }
 
 // The whole clench (issues 4 and 5): no cut, the disks held in their joints, peak von Mises near the
@@ -191,6 +193,9 @@ TEST(ClenchWithDisks, TheWholeClenchRunsWithoutCutsHoldsTheDisksAndLoadsTheEmine
   expectPeakNearThePapers(summary, "peak_von_mises_pa", 500e3);
   expectPeakNearThePapers(summary, "peak_nodal_von_mises_pa", 500e3);      // measured: 187 and 243 kPa
   expectPeakNearThePapers(summary, "peak_nodal_max_principal_pa", 250e3);  // measured: 226 and 122 kPa
+  // ArtiSynth's principal-stress map, the largest-magnitude principal stress of the nodal stress
+  // tensor (the lineage's measure), peaks in compression: measured 382 and 424 kPa.
+  expectPeakNearThePapers(summary, "peak_nodal_max_abs_principal_pa", 250e3);
   // (In single elements the max principal peaks at 1.3 and 0.65 MPa, 5.3× the paper's.)
   const auto contact = jawsim::plugin::output::readStoFile(outDir("clench_disks_full") / "contact.sto");
   const auto& last = contact.rows.back();

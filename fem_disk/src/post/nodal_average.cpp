@@ -48,6 +48,24 @@ Eigen::MatrixXd averageElementComponentsToNodes(const TetMesh& mesh, const Eigen
   return weighted_sum;
 }
 
+std::vector<Eigen::Matrix3d> averageStressesToNodes(const TetMesh& mesh,
+                                                    const std::vector<Eigen::Matrix3d>& element_stresses) {
+  // The six components xx yy zz xy yz zx of the symmetric parts.
+  Eigen::MatrixXd components(6, static_cast<Eigen::Index>(element_stresses.size()));
+  for (size_t e = 0; e < element_stresses.size(); ++e) {
+    const Eigen::Matrix3d s = 0.5 * (element_stresses[e] + element_stresses[e].transpose());
+    components.col(static_cast<Eigen::Index>(e)) << s(0, 0), s(1, 1), s(2, 2), s(0, 1), s(1, 2), s(2, 0);
+  }
+  const Eigen::MatrixXd nodal =
+      averageElementComponentsToNodes(mesh, components, Eigen::VectorXd::Ones(components.cols()));
+  std::vector<Eigen::Matrix3d> stresses(static_cast<size_t>(mesh.numNodes()));
+  for (int n = 0; n < mesh.numNodes(); ++n) {
+    const auto c = nodal.col(n);
+    stresses[n] << c[0], c[3], c[5], c[3], c[1], c[4], c[5], c[4], c[2];
+  }
+  return stresses;
+}
+
 Eigen::VectorXd averageElementsToNodes(const TetMesh& mesh, const Eigen::VectorXd& element_values,
                                        const Eigen::VectorXd& element_weights) {
   const Eigen::MatrixXd row = element_values.transpose();

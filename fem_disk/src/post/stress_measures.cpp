@@ -54,4 +54,13 @@ Eigen::Vector3d calcPrincipalStresses(const Eigen::Matrix3d& sigma) {
 
 double calcMaxPrincipalStress(const Eigen::Matrix3d& sigma) { return calcPrincipalStresses(sigma)[0]; }
 
+double calcMaxAbsPrincipalStress(const Eigen::Matrix3d& sigma) {
+  return calcMaxAbsOfPrincipalStresses(calcPrincipalStresses(sigma));
+}
+
+double calcMaxAbsOfPrincipalStresses(const Eigen::Vector3d& principal_descending) {
+  const Eigen::Vector3d& p = principal_descending;
+  return std::abs(p[2]) > std::abs(p[0]) ? p[2] : p[0];
+}
+
 }  // namespace jawsim::fem

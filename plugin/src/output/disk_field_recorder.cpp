@@ -34,11 +34,15 @@ DiskFieldRecorder::DiskFieldRecorder(const system::JawSystem& system, std::files
   peak_max_principal_pa_.assign(n, 0.0);
   peak_nodal_von_mises_pa_.assign(n, 0.0);
   peak_nodal_max_principal_pa_.assign(n, 0.0);
+  peak_max_abs_principal_pa_.assign(n, 0.0);
+  peak_nodal_max_abs_principal_pa_.assign(n, 0.0);
   disk_frames_.resize(n);
   element_von_mises_.resize(n);
   element_max_principal_.resize(n);
+  element_max_abs_principal_.resize(n);
   nodal_von_mises_.resize(n);
   nodal_max_principal_.resize(n);
+  nodal_max_abs_principal_.resize(n);
   if (disks) cartilage_frames_.resize(disks->getDiskSet().getContacts().size());
 }
 
@@ -51,12 +55,25 @@ void DiskFieldRecorder::record(const SimTK::State& state, double time_s, bool la
     const std::vector<Eigen::Matrix3d> sigma = fem::calcElementCauchyStress(fem, disks->getNodePositions(state, d));
     Eigen::VectorXd& von_mises = element_von_mises_[d];
     Eigen::VectorXd& max_principal = element_max_principal_[d];
+    Eigen::VectorXd& max_abs_principal = element_max_abs_principal_[d];
     von_mises.resize(fem.numElements());
     max_principal.resize(fem.numElements());
+    max_abs_principal.resize(fem.numElements());
     for (int e = 0; e < fem.numElements(); ++e) {
       von_mises[e] = fem::calcVonMisesStress(sigma[e]);
-      max_principal[e] = fem::calcMaxPrincipalStress(sigma[e]);
+      const Eigen::Vector3d principal = fem::calcPrincipalStresses(sigma[e]);
+      max_principal[e] = principal[0];
+      max_abs_principal[e] = fem::calcMaxAbsOfPrincipalStresses(principal);
     }
+    const std::vector<Eigen::Matrix3d> nodal_sigma = fem::averageStressesToNodes(fem.getRestMesh(), sigma);
+    Eigen::VectorXd& nodal_max_abs_principal = nodal_max_abs_principal_[d];
+    nodal_max_abs_principal.resize(fem.numNodes());
+    for (int n = 0; n < fem.numNodes(); ++n) {
+      nodal_max_abs_principal[n] = fem::calcMaxAbsPrincipalStress(nodal_sigma[n]);
+    }
+    peak_max_abs_principal_pa_[d] = std::max(peak_max_abs_principal_pa_[d], max_abs_principal.cwiseAbs().maxCoeff());
+    peak_nodal_max_abs_principal_pa_[d] =
+        std::max(peak_nodal_max_abs_principal_pa_[d], nodal_max_abs_principal.cwiseAbs().maxCoeff());
     peak_von_mises_pa_[d] = std::max(peak_von_mises_pa_[d], von_mises.maxCoeff());
     peak_max_principal_pa_[d] = std::max(peak_max_principal_pa_[d], max_principal.maxCoeff());
     nodal_von_mises_[d] = fem::averageElementsToNodes(fem.getRestMesh(), von_mises, fem.getRestVolumes());
@@ -93,9 +110,11 @@ void DiskFieldRecorder::writeFrames(const SimTK::State& state, double time_s) {
     fields.point_data.push_back(makeField("displacement_m", 3, x - fem.getRestPositions()));
     fields.point_data.push_back(makeField("von_mises_pa", 1, nodal_von_mises_[d]));
     fields.point_data.push_back(makeField("max_principal_pa", 1, nodal_max_principal_[d]));
+    fields.point_data.push_back(makeField("max_abs_principal_pa", 1, nodal_max_abs_principal_[d]));
     fields.point_data.push_back(makeField("contact_pressure_pa", 1, pressure));
     fields.cell_data.push_back(makeField("von_mises_pa", 1, element_von_mises_[d]));
     fields.cell_data.push_back(makeField("max_principal_pa", 1, element_max_principal_[d]));
+    fields.cell_data.push_back(makeField("max_abs_principal_pa", 1, element_max_abs_principal_[d]));
     const std::string file = frameName(body.name, static_cast<int>(disk_frames_[d].size()));
     std::filesystem::create_directories(out_dir_ / (body.name + "_frames"));
     fem::writeVtu((out_dir_ / file).string(), mesh, fields);
@@ -139,6 +158,8 @@ void DiskFieldRecorder::addSummaryKeys(JsonValue* summary) const {
                                 .set("peak_max_principal_pa", peak_max_principal_pa_[d])
                                 .set("peak_nodal_von_mises_pa", peak_nodal_von_mises_pa_[d])
                                 .set("peak_nodal_max_principal_pa", peak_nodal_max_principal_pa_[d])
+                                .set("peak_max_abs_principal_pa", peak_max_abs_principal_pa_[d])
+                                .set("peak_nodal_max_abs_principal_pa", peak_nodal_max_abs_principal_pa_[d])
                                 .set("tets", static_cast<long long>(body.fem->numElements()))
                                 .set("nodes", static_cast<long long>(body.fem->numNodes())));
   }

@@ -71,6 +71,11 @@ std::vector<PaperRow> comparePaperFigures(const std::vector<LabelledMetrics>& ru
       {"peak disk max principal [kPa]", kPrincipal, "", &RunMetrics::getPeakMaxPrincipal},
       {"peak nodal von Mises [kPa]", kVonMises, "", &RunMetrics::getPeakNodalVonMises},
       {"peak nodal max principal [kPa]", kPrincipal, "", &RunMetrics::getPeakNodalMaxPrincipal},
+      // ArtiSynth's principal-stress map (MAP: the largest-magnitude principal stress, here its
+      // magnitude), the lineage's own measure.
+      {"peak |max abs principal| (ArtiSynth MAP) [kPa]", kPrincipal, "", &RunMetrics::getPeakMaxAbsPrincipal},
+      {"peak nodal |max abs principal| (ArtiSynth MAP) [kPa]", kPrincipal, "",
+       &RunMetrics::getPeakNodalMaxAbsPrincipal},
       {"P90 element von Mises, last frame [kPa]", kVonMises, " (peak)", &RunMetrics::getP90VonMises},
       {"P90 element max principal, last frame [kPa]", kPrincipal, " (peak)", &RunMetrics::getP90MaxPrincipal},
   };

@@ -38,6 +38,10 @@ double RunMetrics::getPeakNodalVonMises() const { return maxOver(disks, &DiskMet
 double RunMetrics::getPeakNodalMaxPrincipal() const {
   return maxOver(disks, &DiskMetrics::peak_nodal_max_principal_pa);
 }
+double RunMetrics::getPeakMaxAbsPrincipal() const { return maxOver(disks, &DiskMetrics::peak_max_abs_principal_pa); }
+double RunMetrics::getPeakNodalMaxAbsPrincipal() const {
+  return maxOver(disks, &DiskMetrics::peak_nodal_max_abs_principal_pa);
+}
 double RunMetrics::getP90VonMises() const { return maxOver(disks, &DiskMetrics::p90_von_mises_pa); }
 double RunMetrics::getP90MaxPrincipal() const { return maxOver(disks, &DiskMetrics::p90_max_principal_pa); }
 double RunMetrics::getP90ContactPressure() const { return maxOver(disks, &DiskMetrics::p90_contact_pressure_pa); }
@@ -64,6 +68,8 @@ RunMetrics calcRunMetrics(const RunFolder& run) {
     d.peak_max_principal_pa = getSummaryNumber(run, "disks." + side + ".peak_max_principal_pa");
     d.peak_nodal_von_mises_pa = getSummaryNumber(run, "disks." + side + ".peak_nodal_von_mises_pa");
     d.peak_nodal_max_principal_pa = getSummaryNumber(run, "disks." + side + ".peak_nodal_max_principal_pa");
+    d.peak_max_abs_principal_pa = getSummaryNumber(run, "disks." + side + ".peak_max_abs_principal_pa");
+    d.peak_nodal_max_abs_principal_pa = getSummaryNumber(run, "disks." + side + ".peak_nodal_max_abs_principal_pa");
     d.tets = static_cast<int>(getSummaryNumber(run, "disks." + side + ".tets"));
     d.nodes = static_cast<int>(getSummaryNumber(run, "disks." + side + ".nodes"));
     d.last_time_s = d.p90_von_mises_pa = d.p90_max_principal_pa = d.p90_contact_pressure_pa = kNaN;

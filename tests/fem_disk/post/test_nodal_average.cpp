@@ -55,6 +55,21 @@ TEST(NodalAverage, VolumeWeightingByHand) {
   EXPECT_EQ(ignore_second[4], 0.0);  // all its weights are 0
 }
 
+// ArtiSynth's nodal stress: the plain mean of the tets' symmetric stresses, whatever their volumes.
+TEST(NodalAverage, StressesAverageAsArtiSynthsNodesDo) {
+  const TetMesh mesh = makeTwoTets();
+  Eigen::Matrix3d first, second;
+  first << 1, 2, 3, 2, 4, 5, 3, 5, 6;
+  second << -3, 0, 1, 4, 2, 0, -1, 0, 8;  // unsymmetric: its symmetric part counts
+  const Eigen::Matrix3d second_symmetric = 0.5 * (second + second.transpose());
+  const std::vector<Eigen::Matrix3d> nodal = averageStressesToNodes(mesh, {first, second});
+  ASSERT_EQ(nodal.size(), 6u);
+  for (int n = 0; n < 3; ++n) EXPECT_LT((nodal[n] - 0.5 * (first + second_symmetric)).norm(), 1e-15) << n;
+  EXPECT_LT((nodal[3] - first).norm(), 1e-15);
+  EXPECT_LT((nodal[4] - second_symmetric).norm(), 1e-15);
+  EXPECT_EQ(nodal[5], Eigen::Matrix3d::Zero());
+}
+
 TEST(NodalAverage, MultiComponentFieldsAverageEachRow) {
   const TetMesh mesh = makeTwoTets();
   Eigen::MatrixXd values(3, 2);

@@ -71,9 +71,26 @@ TEST(StressMeasures, PrincipalStressesOfRotatedDiagonalTensorsAreRecoveredInDesc
     EXPECT_GE(principal[0], principal[1]);
     EXPECT_GE(principal[1], principal[2]);
     EXPECT_EQ(calcMaxPrincipalStress(sigma), principal[0]);
+    // The largest magnitude, signed: the sorted d's end of larger |d_i|.
+    const double max_abs = std::abs(d[2]) > std::abs(d[0]) ? d[2] : d[0];
+    EXPECT_NEAR(calcMaxAbsPrincipalStress(sigma), max_abs, 1e-9 * 1e6);
     ++checked;
   }
   EXPECT_EQ(checked, 500);
+}
+
+TEST(StressMeasures, MaxAbsPrincipalStressOfCompressionTensionAndShear) {
+  // Compression under a small lateral tension: the compression, negative.
+  EXPECT_EQ(calcMaxAbsPrincipalStress(Eigen::Vector3d(1e4, 0, -5e5).asDiagonal()), -5e5);
+  EXPECT_EQ(calcMaxPrincipalStress(Eigen::Vector3d(1e4, 0, -5e5).asDiagonal()), 1e4);
+  // Tension over a smaller compression: the tension.
+  EXPECT_EQ(calcMaxAbsPrincipalStress(Eigen::Vector3d(-1e4, 2e5, 0).asDiagonal()), 2e5);
+  // Hydrostatic pressure p: −p (every principal stress is).
+  EXPECT_NEAR(calcMaxAbsPrincipalStress(-3e6 * Eigen::Matrix3d::Identity()), -3e6, 1e-6);
+  // Pure shear τ: principal stresses ±τ, a tie resolved to +τ.
+  Eigen::Matrix3d shear = Eigen::Matrix3d::Zero();
+  shear(0, 2) = shear(2, 0) = 4e5;
+  EXPECT_NEAR(std::abs(calcMaxAbsPrincipalStress(shear)), 4e5, 1e-6);
 }
 
 // Compressible neo-Hookean, written independently of the library's materials:
@@ -121,6 +138,7 @@ TEST(StressMeasures, NonFiniteStressesAndInvertedDeformationsAreInputErrors) {
   EXPECT_THROW(calcVonMisesStress(bad), InputError);
   EXPECT_THROW(calcPrincipalStresses(bad), InputError);
   EXPECT_THROW(calcMaxPrincipalStress(bad), InputError);
+  EXPECT_THROW(calcMaxAbsPrincipalStress(bad), InputError);
   EXPECT_THROW(calcCauchyStress(bad, Eigen::Matrix3d::Identity()), InputError);
   EXPECT_THROW(calcCauchyStress(Eigen::Matrix3d::Identity(), bad), InputError);
   const Eigen::Matrix3d inverted = Eigen::Vector3d(-1, 1, 1).asDiagonal();

@@ -38,6 +38,8 @@ RunMetrics makeDiskRun(const std::string& task, double peak_vm_pa) {
     d.peak_max_principal_pa = 4e5;
     d.peak_nodal_von_mises_pa = 0.8 * d.peak_von_mises_pa;
     d.peak_nodal_max_principal_pa = 1e5;
+    d.peak_max_abs_principal_pa = side[0] == 'l' ? 9e5 : 6e5;
+    d.peak_nodal_max_abs_principal_pa = 3e5;
     d.p90_von_mises_pa = 1e5;
     d.p90_max_principal_pa = 5e4;
     d.p90_contact_pressure_pa = 6e5;
@@ -93,6 +95,11 @@ TEST(PaperComparison, RowsPerRunOfEachTask) {
   EXPECT_DOUBLE_EQ(nodal->jawsim, 240);
   EXPECT_DOUBLE_EQ(nodal->paper, 250);
   EXPECT_DOUBLE_EQ(findRow(rows, "peak nodal max principal [kPa]", "protrude", "disks_again")->getRatio(), 100.0 / 100);
+  // ArtiSynth's MAP stress, element and nodal peaks (the larger disk's) against the paper's principal.
+  EXPECT_DOUBLE_EQ(findRow(rows, "peak |max abs principal| (ArtiSynth MAP) [kPa]", "open", "disks")->jawsim, 900);
+  EXPECT_DOUBLE_EQ(
+      findRow(rows, "peak nodal |max abs principal| (ArtiSynth MAP) [kPa]", "protrude", "disks_again")->getRatio(),
+      300.0 / 100);
   const PaperRow* ratio = findRow(rows, "peak contact pressure / peak max principal", "open", "disks");
   ASSERT_NE(ratio, nullptr);
   EXPECT_DOUBLE_EQ(ratio->jawsim, 2e6 / 4e5);

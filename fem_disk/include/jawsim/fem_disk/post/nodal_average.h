@@ -3,6 +3,8 @@
 /// Element-to-node averaging of piecewise-constant fields (one value per linear tet, such as
 /// von Mises stress) into nodal fields for smooth display and nodal reports.
 
+#include <vector>
+
 #include <Eigen/Core>
 
 #include "jawsim/fem_disk/mesh/tet_mesh.h"
@@ -28,5 +30,13 @@ Eigen::VectorXd averageElementsToNodes(const TetMesh& mesh, const Eigen::VectorX
 /// @throws InputError as the scalar version (element_values must have E columns).
 Eigen::MatrixXd averageElementComponentsToNodes(const TetMesh& mesh, const Eigen::MatrixXd& element_values,
                                                 const Eigen::VectorXd& element_weights);
+
+/// Stress tensors at the nodes as ArtiSynth's FemNode3d averages them for its stress maps: the
+/// plain mean of sym(σ_e) over the node's tets (each weighted 1/numAdjacentElements) [Pa]. A node
+/// with no tet gets 0.
+/// @param element_stresses one Cauchy stress per tet (size E) [Pa].
+/// @throws InputError as averageElementsToNodes.
+std::vector<Eigen::Matrix3d> averageStressesToNodes(const TetMesh& mesh,
+                                                    const std::vector<Eigen::Matrix3d>& element_stresses);
 
 }  // namespace jawsim::fem

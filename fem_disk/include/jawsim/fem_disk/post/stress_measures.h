@@ -36,4 +36,15 @@ Eigen::Vector3d calcPrincipalStresses(const Eigen::Matrix3d& sigma);
 /// disk. @throws InputError if sigma is not finite.
 double calcMaxPrincipalStress(const Eigen::Matrix3d& sigma);
 
+/// The principal stress of sym(σ) with the largest magnitude, with its sign [Pa]: σ1 or σ3,
+/// whichever has the larger |σ_i| (σ1 on a tie). This is ArtiSynth's "MAP stress" (maximum
+/// absolute principal stress, FemNode3d.getMAPStress), the principal-stress colour map of the
+/// lineage's software: in a compressed disk it is the largest compression, negative.
+/// @throws InputError if sigma is not finite.
+double calcMaxAbsPrincipalStress(const Eigen::Matrix3d& sigma);
+
+/// The same from principal stresses already computed, in descending order
+/// (calcPrincipalStresses) [Pa].
+double calcMaxAbsOfPrincipalStresses(const Eigen::Vector3d& principal_descending);
+
 }  // namespace jawsim::fem

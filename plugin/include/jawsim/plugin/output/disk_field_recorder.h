@@ -4,14 +4,19 @@
 ///  - `<disk>.pvd` with `.vtu` frames (folder `<disk>_frames/`): point fields displacement_m,
 ///    von_mises_pa and max_principal_pa (nodal averages, rest-volume weighted) and
 ///    contact_pressure_pa (the EF pressure on the surface nodes); cell fields von_mises_pa and
-///    max_principal_pa (per element, Cauchy stress);
+///    max_principal_pa (per element, Cauchy stress); and max_abs_principal_pa as point and cell
+///    field: the principal stress of largest magnitude, signed (fem::calcMaxAbsPrincipalStress,
+///    ArtiSynth's MAP stress), at a node of the stress tensor averaged over the node's tets with
+///    equal weights, as ArtiSynth's FemNode3d computes the stress of its colour maps;
 ///  - `<cartilage>.pvd` with frames of each cartilage layer's articular surface in G and its
 ///    contact_pressure_pa: at a layer vertex, the largest pressure of the disk nodes whose
 ///    closest layer triangle uses that vertex;
 ///  - the summary's `disks` object: per side peak_von_mises_pa, peak_max_principal_pa (over all
 ///    recorded samples and elements), peak_nodal_von_mises_pa, peak_nodal_max_principal_pa (the
 ///    same over the nodal averages of the point fields: what a nodal colour map such as the
-///    paper's shows, without the single-element peaks of slivers), tets and nodes.
+///    paper's shows, without the single-element peaks of slivers), peak_max_abs_principal_pa and
+///    peak_nodal_max_abs_principal_pa (the largest |max_abs_principal_pa| of the elements and of
+///    the nodes: a magnitude, compression or tension), tets and nodes.
 /// Frames are written every `frame_interval_s` of simulated time and at the last sample;
 /// each file is written atomically, and the .pvd is rewritten with every frame, so a run that
 /// stops part-way leaves complete files up to its last frame.
@@ -55,10 +60,11 @@ class DiskFieldRecorder {
   std::vector<double> peak_von_mises_pa_;     ///< [disks]
   std::vector<double> peak_max_principal_pa_; ///< [disks]
   std::vector<double> peak_nodal_von_mises_pa_, peak_nodal_max_principal_pa_;  ///< [disks]
+  std::vector<double> peak_max_abs_principal_pa_, peak_nodal_max_abs_principal_pa_;  ///< [disks], magnitudes
   std::vector<std::vector<fem::PvdFrame>> disk_frames_, cartilage_frames_;
   // Per disk, the last sample's element and nodal fields (for the next frame).
-  std::vector<Eigen::VectorXd> element_von_mises_, element_max_principal_;
-  std::vector<Eigen::VectorXd> nodal_von_mises_, nodal_max_principal_;
+  std::vector<Eigen::VectorXd> element_von_mises_, element_max_principal_, element_max_abs_principal_;
+  std::vector<Eigen::VectorXd> nodal_von_mises_, nodal_max_principal_, nodal_max_abs_principal_;
 };
 
 }  // namespace jawsim::plugin::output

@@ -19,6 +19,9 @@ struct DiskMetrics {
   double peak_max_principal_pa = 0;   ///< summary: as above
   /// summary: the same over the nodal averages (NaN for a run written before they were kept)
   double peak_nodal_von_mises_pa = 0, peak_nodal_max_principal_pa = 0;
+  /// summary: the largest |max-absolute principal stress| (ArtiSynth's MAP stress) of the elements
+  /// and of the nodes (NaN for a run written before they were kept)
+  double peak_max_abs_principal_pa = 0, peak_nodal_max_abs_principal_pa = 0;
   double last_time_s = 0;             ///< the time of the last frame
   double p90_von_mises_pa = 0;        ///< 90th percentile of the element von Mises, last frame
   double p90_max_principal_pa = 0;    ///< 90th percentile of the element max principal, last frame
@@ -45,6 +48,8 @@ struct RunMetrics {
   double getPeakMaxPrincipal() const;
   double getPeakNodalVonMises() const;
   double getPeakNodalMaxPrincipal() const;
+  double getPeakMaxAbsPrincipal() const;
+  double getPeakNodalMaxAbsPrincipal() const;
   double getP90VonMises() const;
   double getP90MaxPrincipal() const;
   double getP90ContactPressure() const;
