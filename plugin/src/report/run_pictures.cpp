@@ -109,10 +109,9 @@ LineChart makeMuscleForceChart(const RunFolder& run, int count) {
   return chart;
 }
 
-FieldMapFigure makeDiskStressFigure(const RunFolder& run, const std::string& field) {
+FieldMapFigure makeDiskStressFigure(const RunFolder& run, const std::string& field, const std::string& what,
+                                    const std::string& bar_title) {
   FieldMapFigure figure;
-  const bool von_mises = field == "von_mises_pa";
-  const std::string what = von_mises ? "von Mises stress" : "maximum principal stress";
   double time = 0;
   for (const RunDisk& disk : run.disks) {
     const fem::FieldData* values = findField(disk.last.fields.point_data, field);
@@ -133,7 +132,7 @@ FieldMapFigure makeDiskStressFigure(const RunFolder& run, const std::string& fie
     }
   }
   figure.title = "Disk " + what + ", t = " + formatTime(time) + " s, " + run.label;
-  figure.bar_title = von_mises ? "von Mises [kPa]" : "max principal [kPa]";
+  figure.bar_title = bar_title;
   figure.footer = kOrientation;
   return figure;
 }
@@ -197,17 +196,29 @@ std::vector<Picture> writeRunPictures(const RunFolder& run, const fs::path& repo
     add("muscle_forces.png", renderLineChart(muscles, size.width, size.height), "Muscle forces",
         "The " + std::to_string(muscles.series.size()) + " muscles with the largest peak force.");
   }
-  for (const std::string field : {"von_mises_pa", "max_principal_pa"}) {
-    const FieldMapFigure figure = makeDiskStressFigure(run, field);
+  struct StressMap {
+    const char* field;
+    const char* file;
+    const char* what;  // in the figure's and the section's titles
+    const char* bar_title;
+    const char* averaging;
+  };
+  const StressMap maps[] = {
+      {"von_mises_pa", "disk_von_mises.png", "von Mises stress", "von Mises [kPa]", "Nodal (volume-averaged) stress"},
+      {"max_principal_pa", "disk_max_principal.png", "maximum principal stress", "max principal [kPa]",
+       "Nodal (volume-averaged) stress"},
+      {"max_abs_principal_pa", "disk_max_abs_principal.png", "MAP stress (max-abs principal)", "MAP [kPa]",
+       "The principal stress of largest magnitude, signed, of the nodal stress tensor (averaged over each node's tets)"},
+  };
+  for (const StressMap& map : maps) {
+    const FieldMapFigure figure = makeDiskStressFigure(run, map.field, map.what, map.bar_title);
     if (figure.panels.empty()) continue;
-    const bool von_mises = field == "von_mises_pa";
-    add(von_mises ? "disk_von_mises.png" : "disk_max_principal.png",
-        renderFieldMapFigure(figure, size.width, size.height),
-        von_mises ? "Disk von Mises stress" : "Disk maximum principal stress",
-        "Nodal (volume-averaged) stress on each disk's boundary surface at the last frame (deformed), in "
-        "orthographic views along the skull's vertical axis: superior views from above with anterior up and the "
-        "subject's right on the right, inferior views from below (mirrored: the subject's left on the right). The "
-        "colour scale ends at the 99th percentile of the values shown; the maximum is printed under it.");
+    add(map.file, renderFieldMapFigure(figure, size.width, size.height), std::string("Disk ") + map.what,
+        std::string(map.averaging) +
+            " on each disk's boundary surface at the last frame (deformed), in orthographic views along the skull's "
+            "vertical axis: superior views from above with anterior up and the subject's right on the right, inferior "
+            "views from below (mirrored: the subject's left on the right). The colour scale ends at the 99th "
+            "percentile of the values shown; the maximum is printed under it.");
   }
   const FieldMapFigure pressure = makeCartilagePressureFigure(run);
   if (!pressure.panels.empty()) {

@@ -152,7 +152,7 @@ TEST(ReportCommand, RigidAndDiskRunsGiveLinkedPicturesAndThePaperTable) {
     EXPECT_EQ(linked.count("rigid_open/" + name + ".png"), 1u) << name;
     EXPECT_EQ(linked.count("disk_open/" + name + ".png"), 1u) << name;
   }
-  for (const std::string name : {"disk_von_mises", "disk_max_principal", "contact_pressure"}) {
+  for (const std::string name : {"disk_von_mises", "disk_max_principal", "disk_max_abs_principal", "contact_pressure"}) {
     EXPECT_EQ(linked.count("disk_open/" + name + ".png"), 1u) << name;
     EXPECT_EQ(linked.count("rigid_open/" + name + ".png"), 0u) << name << ": a rigid TMJ has no disks";
   }
@@ -166,7 +166,7 @@ TEST(ReportCommand, RigidAndDiskRunsGiveLinkedPicturesAndThePaperTable) {
     }
   }
   // The stress maps show a field, not a flat colour: their panels span several colour-map bins.
-  for (const std::string name : {"disk_von_mises", "disk_max_principal"}) {
+  for (const std::string name : {"disk_von_mises", "disk_max_principal", "disk_max_abs_principal"}) {
     const jaw_test::DecodedPng map = jaw_test::readPng(out / "disk_open" / (name + ".png"));
     EXPECT_GE(countColourMapBins(map, 4, 30), 4) << name;
   }

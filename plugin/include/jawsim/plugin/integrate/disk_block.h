@@ -29,7 +29,8 @@
 /// differs from the exact Jacobian by h²ΔK, a relative 10⁻⁴·‖ΔK‖/‖K‖, below GMRES's tolerance
 /// for a K that changes by under 1 % between factorisations. The residual stays exact, so a full
 /// Newton converges to the same step; a linearised step's update moves by that fraction of itself,
-/// O(h/β), which keeps the method first order. A factorised matrix always has the current K.
+/// O(h/β), which keeps the method first order. A matrix that endMatrix factorises has its own
+/// tangent; one factorised only in solve (GMRES failed, or a second solve) keeps its lagged one.
 #include <string>
 #include <vector>
 

@@ -37,9 +37,11 @@ LineChart makeIncisorPathChart(const RunFolder& run);
 LineChart makeCondylePathChart(const RunFolder& run);
 /// The forces [N] of the `count` muscles with the largest peak force, over time.
 LineChart makeMuscleForceChart(const RunFolder& run, int count = 6);
-/// The disks' nodal `field` ("von_mises_pa" or "max_principal_pa") at their last frames on
-/// their boundary surfaces (current positions), each disk from above and below.
-FieldMapFigure makeDiskStressFigure(const RunFolder& run, const std::string& field);
+/// The disks' nodal `field` [Pa] ("von_mises_pa", "max_principal_pa", "max_abs_principal_pa") at
+/// their last frames on their boundary surfaces (current positions), each disk from above and
+/// below; `what` names it in the title, `bar_title` on the colour bar (in kPa).
+FieldMapFigure makeDiskStressFigure(const RunFolder& run, const std::string& field, const std::string& what,
+                                    const std::string& bar_title);
 /// The cartilage layers' contact_pressure_pa at their last frames: a mandible layer from above,
 /// a skull layer from below (another body: from the side its mean normal faces).
 FieldMapFigure makeCartilagePressureFigure(const RunFolder& run);
