@@ -33,14 +33,12 @@ DiskBlock::DiskBlock(const SimTK::MultibodySystem& system, const disk::DiskForce
     : system_(system),
       disks_(disks),
       reuse_factorization_(reuse_factorization),
+      lag_tangent_(lag_tangent),
       solver_(std::max(1, disks.getDiskSet().numDisks())) {
   for (const disk::DiskBody& body : disks.getDiskSet().getDisks()) {
     const fem::FemModel& fem = *body.fem;
     fem_data_.emplace_back(fem);
-    const bool corotated_damping = fem.getOptions().rayleigh_stiffness_s > 0 &&
-                                   fem.getOptions().stiffness_damping == fem::StiffnessDamping::kCorotatedLinear;
-    tangent_complete_.push_back(0);
-    tangent_lag_.push_back(lag_tangent && reuse_factorization && corotated_damping ? 0 : -1);
+    tangent_lag_.push_back(kMaxTangentLagMatrices);
     damping_stiffness_.push_back(fem.getStiffnessPattern());
     matrix_.push_back(fem.getStiffnessPattern());
     std::vector<int> diagonal(fem.numDofs());
@@ -145,10 +143,7 @@ void DiskBlock::assemble(int disk, const Eigen::VectorXd& x, bool with_tangent) 
                     &fem_data_[disk]);
   times_.assembly_s += secondsSince(start);
   const bool complete = fem_data_[disk].first_invalid_element < 0;
-  if (with_tangent) {
-    tangent_complete_[disk] = complete;
-    if (tangent_lag_[disk] > 0) tangent_lag_[disk] = 0;
-  }
+  if (with_tangent) tangent_lag_[disk] = complete ? 0 : kMaxTangentLagMatrices;
   if (with_tangent && complete) {
     tangent_x_[disk] = x;
   } else {
@@ -161,9 +156,10 @@ bool DiskBlock::keepsFactorization(double h) const {
 }
 
 bool DiskBlock::lagsTangent(int disk, double h) const {
-  const double beta = disks_.getDiskSet().getDisks()[disk].fem->getOptions().rayleigh_stiffness_s;
-  return tangent_lag_[disk] >= 0 && tangent_lag_[disk] < kMaxTangentLagMatrices && tangent_complete_[disk] &&
-         beta >= kTangentLagDampingSteps * h && keepsFactorization(h);
+  const fem::FemModelOptions& options = disks_.getDiskSet().getDisks()[disk].fem->getOptions();
+  return lag_tangent_ && options.stiffness_damping == fem::StiffnessDamping::kCorotatedLinear &&
+         options.rayleigh_stiffness_s >= kTangentLagDampingSteps * h && tangent_lag_[disk] < kMaxTangentLagMatrices &&
+         keepsFactorization(h);
 }
 
 double DiskBlock::calcResidual(const SimTK::State& state_n, const SimTK::State& trial,

@@ -172,11 +172,11 @@ class DiskBlock {
   const SimTK::MultibodySystem& system_;
   const disk::DiskForces& disks_;
   const bool reuse_factorization_;
+  const bool lag_tangent_;
   std::vector<fem::FemData> fem_data_;          ///< [disks] scratch of calcFemState
   std::vector<Eigen::VectorXd> tangent_x_;      ///< [disks] x of the tangent in fem_data_ (empty: none)
-  /// [disks] whether fem_data_ holds a whole tangent (of some earlier x), and how many matrices
-  /// have taken it since it was assembled (−1: the lag is not allowed for the disk).
-  std::vector<char> tangent_complete_;
+  /// [disks] matrices that have taken fem_data_'s tangent since it was assembled whole;
+  /// kMaxTangentLagMatrices: none to take (none yet, or the last one met an inverted element).
   std::vector<int> tangent_lag_;
   /// [disks] K_β of the damping βK_β v: the tangent held from the last matrix, or the corotated
   /// stiffness at the step's predictor (fem::StiffnessDamping).
